@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.16)
+project(sievelab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+set(SIEVELAB_BACKEND "serial" CACHE STRING "Kokkos backend this build was made for (serial, openmp, cuda)")
+option(SIEVELAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SIEVELAB_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SIEVELAB_ENABLE_ML "Build ml/ (Eigen, LIBSVM, LBFGSpp)" ON)
+option(SIEVELAB_ENABLE_SUPERELLIPSE "Build the superellipse tables (FFTW)" ON)
+option(SIEVELAB_ENABLE_OPENVDB "Build porosity voxelisation with OpenVDB" OFF)
+option(SIEVELAB_ENABLE_OSMESA "Build offscreen rendering with OSMesa" OFF)
+option(SIEVELAB_ENABLE_MPI "Build MPI sweeps" OFF)
+option(SIEVELAB_WERROR "Treat warnings in project code as errors" OFF)
+
+find_package(Kokkos REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for project code only (never for Kokkos or other libraries' headers).
+add_library(sievelab_warnings INTERFACE)
+target_compile_options(sievelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SIEVELAB_WERROR}>:-Werror>)
+
+add_subdirectory(kokkos_kernels)
+add_subdirectory(core)
+if(SIEVELAB_ENABLE_ML)
+  add_subdirectory(ml)
+endif()
+add_subdirectory(cli)
+
+if(SIEVELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SIEVELAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+# Benchmarks print JSON; measured results are committed under bench/results/ with the machine named.
+add_executable(bench_settle settle/bench_settle.cpp)
+target_include_directories(bench_settle PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_settle PRIVATE sievelab_core nlohmann_json::nlohmann_json sievelab_warnings)

@@ -1,0 +1,70 @@
+// Benchmark: scene "settle" (core/scenes/settle.hpp; bench/liggghts/settle.in mirrors it).
+//   bench_settle N STEPS   → one JSON object on stdout
+// Reports particle-steps per second over the whole run (lattice → falling → settled bed), the same for the
+// last quarter of the steps (dense bed), the bytes per particle of the engine's arrays, and the peak RSS.
+#include <Kokkos_Core.hpp>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "core/analysis.hpp"
+#include "core/scenes/settle.hpp"
+#include "core/simulation.hpp"
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard guard(argc, argv);
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: bench_settle N STEPS\n");
+    return 2;
+  }
+  const int n = std::atoi(argv[1]);
+  const long steps = std::atol(argv[2]);
+  sievelab::SettleParams sp;
+  sp.n = n;
+  const sievelab::SystemSpec spec = sievelab::settle_scene(sp);
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  sievelab::Simulation sim(spec);
+  Kokkos::fence();
+  const auto t1 = clock::now();
+  const long first = steps - steps / 4;
+  sim.step(first);
+  Kokkos::fence();
+  const auto t2 = clock::now();
+  const long rebuilds_mid = sim.rebuilds();
+  sim.step(steps - first);
+  Kokkos::fence();
+  const auto t3 = clock::now();
+  const double loop = std::chrono::duration<double>(t3 - t1).count();
+  const double tail = std::chrono::duration<double>(t3 - t2).count();
+  std::vector<int> contacts, wall_contacts;
+  sim.contact_counts(contacts, wall_contacts);
+  long total = 0;
+  for (int c : contacts) total += c;
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  nlohmann::json j;
+  j["code"] = "sievelab";
+  j["backend"] = sievelab::ExecSpace::name();
+  j["threads"] = sievelab::ExecSpace::concurrency();
+  j["n"] = n;
+  j["steps"] = steps;
+  j["dt_s"] = sim.dt();
+  j["setup_time_s"] = std::chrono::duration<double>(t1 - t0).count();
+  j["loop_time_s"] = loop;
+  j["particle_steps_per_s"] = n * static_cast<double>(steps) / loop;
+  j["particle_steps_per_s_last_quarter"] = n * static_cast<double>(steps - first) / tail;
+  j["neighbor_rebuilds"] = sim.rebuilds();
+  j["neighbor_rebuilds_last_quarter"] = sim.rebuilds() - rebuilds_mid;
+  j["neighbor_capacity"] = sim.neighbors().capacity;
+  j["bytes_per_particle_arrays"] = sim.bytes_per_particle();
+  j["max_rss_mb"] = ru.ru_maxrss / 1024.0;
+  j["contacts_per_particle"] = static_cast<double>(total) / n;
+  j["final_max_z_mm"] = sievelab::bed_top(sim.snapshot()) * 1e3;
+  j["kinetic_energy_J"] = sim.kinetic_energy();
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}

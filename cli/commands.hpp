@@ -1,0 +1,8 @@
+#pragma once
+// Each subcommand group registers itself on the top-level CLI11 app.
+// A group that needs Kokkos opens a Kokkos::ScopeGuard inside its callback.
+namespace CLI { class App; }
+
+namespace sievelab::cli {
+void add_run_command(CLI::App& app);          // run_command.cpp
+}  // namespace sievelab::cli

@@ -1,0 +1,24 @@
+// sievelab: the command-line entry point. Subcommands live in one file each (see commands.hpp).
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sievelab " SIEVELAB_VERSION_STRING " - DEM and machine learning for granular screening"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", SIEVELAB_VERSION_STRING);
+  sievelab::cli::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "sievelab: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,33 @@
+#pragma once
+// A progress line for long runs: simulated time, steps per second, ETA (stderr, about once a second).
+#include <chrono>
+#include <cstdio>
+
+namespace sievelab {
+
+class Progress {
+ public:
+  explicit Progress(double t_end, bool enabled = true) : t_end_(t_end), enabled_(enabled) {}
+  void update(double t, long steps) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (since < 1.0 && t < t_end_) return;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? (steps - steps0_) / elapsed : 0.0;
+    const double frac = t_end_ > 0 ? t / t_end_ : 1.0;
+    const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+    std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.0f steps/s  ETA %.0f s\n", t, t_end_, 100.0 * frac, rate,
+                 eta);
+    last_ = now;
+  }
+
+ private:
+  double t_end_;
+  bool enabled_;
+  long steps0_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
+};
+
+}  // namespace sievelab

@@ -1,0 +1,504 @@
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/walls.hpp"
+
+namespace sievelab {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// Launches `kernel` over [0, np) with the tag chosen from three run-time flags (LAMMPS-style dispatch).
+template <class Kernel, template <bool, bool> class Tag>
+double reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b) {
+  double r = 0.0;
+  auto run = [&](auto tag) {
+    using T = decltype(tag);
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T>(0, np), k, Kokkos::Max<double>(r));
+  };
+  if (a && b) run(Tag<true, true>{});
+  else if (a) run(Tag<true, false>{});
+  else if (b) run(Tag<false, true>{});
+  else run(Tag<false, false>{});
+  return r;
+}
+
+template <class Kernel>
+double reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m) {
+  double out = 0.0;
+  auto run = [&](auto tag) {
+    using T = decltype(tag);
+    Kokkos::parallel_reduce("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k,
+                            Kokkos::Max<double>(out));
+  };
+  if (m) {
+    if (f && r) run(TagWall<true, true, true>{});
+    else if (f) run(TagWall<true, false, true>{});
+    else if (r) run(TagWall<false, true, true>{});
+    else run(TagWall<false, false, true>{});
+  } else {
+    if (f && r) run(TagWall<true, true, false>{});
+    else if (f) run(TagWall<true, false, false>{});
+    else if (r) run(TagWall<false, true, false>{});
+    else run(TagWall<false, false, false>{});
+  }
+  return out;
+}
+
+}  // namespace
+
+double time_step_rule(const SystemSpec& spec) {
+  std::map<int, double> rmin;  // smallest radius per material: dt ∝ r, so it sets the minimum
+  for (const auto& p : spec.particles) {
+    auto it = rmin.find(p.material);
+    if (it == rmin.end() || p.radius < it->second) rmin[p.material] = p.radius;
+  }
+  double dt = 0;
+  for (const auto& [mat, r] : rmin) {
+    const PairCoeffs c = spec.materials.coeffs(mat, mat);
+    const double m = spec.materials.material(mat).density * 4.0 / 3.0 * kPi * r * r * r;
+    const double k = hertz_constant(c, 0.5 * r) * std::sqrt(0.1 * 2.0 * r);  // secant K·δ^½ at δ = 0.1 d
+    const double d = 0.1 * std::sqrt(m / k);
+    if (dt == 0 || d < dt) dt = d;
+  }
+  return dt;
+}
+
+Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec_(spec), opt_(options) {
+  if (spec.particles.empty()) throw InputError("the system has no particles");
+  box_ = spec.box;
+  np_ = static_cast<int>(spec.particles.size());
+  nwalls_ = static_cast<int>(spec.walls.size());
+  dt_rule_ = time_step_rule(spec);
+  dt_ = opt_.dt > 0 ? opt_.dt : dt_rule_;
+  if (!(opt_.dt >= 0) || !std::isfinite(opt_.dt)) throw InputError("dt = " + num(opt_.dt) + " must be >= 0 (0: the rule)");
+  if (dt_ > 3.0 * dt_rule_ && !opt_.force_dt)
+    throw InputError("dt = " + num(dt_) + " s exceeds the stability limit 3 x dt_rule = " + num(3.0 * dt_rule_) +
+                     " s (dt_rule = 0.1*sqrt(m/k) = " + num(dt_rule_) + " s, chapter 3.2.1); pass force_dt to run anyway");
+  if (dt_ > dt_rule_ && opt_.warn)
+    std::cerr << "sievelab: warning: dt = " << dt_ << " s is above the rule dt_rule = " << dt_rule_ << " s\n";
+  for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
+  skin_ = opt_.skin > 0 ? opt_.skin : 0.2 * r_max_;
+  if (!(opt_.skin >= 0)) throw InputError("skin = " + num(opt_.skin) + " must be >= 0");
+  const double cutoff = 2.0 * r_max_ + skin_;
+  for (int a = 0; a < 3; ++a)
+    if (box_.periodic[a] && box_.length(a) < 2.0 * cutoff)
+      throw InputError(std::string("periodic axis ") + "xyz"[a] + " is " + num(box_.length(a)) +
+                       " m long; it must be at least two cut-offs (2 x (2 r_max + skin) = " + num(2 * cutoff) + " m)");
+  const int nm = spec.materials.size();
+  for (int a = 0; a < nm; ++a)
+    for (int b = 0; b < nm; ++b) {
+      const PairLaw l = spec.materials.law(a, b);
+      friction_ = friction_ || l.mu_s > 0;
+      rolling_ = rolling_ || l.mu_r > 0;
+    }
+  for (const auto& w : spec.walls) moving_ = moving_ || w.amplitude > 0;
+  upload(spec);
+  rebuild_neighbors();
+  compute_forces();
+}
+
+void Simulation::upload(const SystemSpec& spec) {
+  s_.x = VecView("x", np_);
+  s_.v = VecView("v", np_);
+  s_.w = VecView("omega", np_);
+  s_.force = VecView("force", np_);
+  s_.torque = VecView("torque", np_);
+  s_.x_build = VecView("x_build", np_);
+  s_.radius = ScalarView("radius", np_);
+  s_.mass = ScalarView("mass", np_);
+  s_.inv_mass = ScalarView("inv_mass", np_);
+  s_.inv_inertia = ScalarView("inv_inertia", np_);
+  s_.material = IntView("material", np_);
+  s_.class_id = IntView("class_id", np_);
+  s_.scene_id = IntView("scene_id", np_);
+  s_.tag = IntView("tag", np_);
+  s_.wall_hist = HistoryView("wall_hist", np_, std::max(nwalls_, 1));
+  auto hx = Kokkos::create_mirror_view(s_.x);
+  auto hv = Kokkos::create_mirror_view(s_.v);
+  auto hw = Kokkos::create_mirror_view(s_.w);
+  auto hr = Kokkos::create_mirror_view(s_.radius);
+  auto hm = Kokkos::create_mirror_view(s_.mass);
+  auto him = Kokkos::create_mirror_view(s_.inv_mass);
+  auto hii = Kokkos::create_mirror_view(s_.inv_inertia);
+  auto hmat = Kokkos::create_mirror_view(s_.material);
+  auto hc = Kokkos::create_mirror_view(s_.class_id);
+  auto hs = Kokkos::create_mirror_view(s_.scene_id);
+  auto ht = Kokkos::create_mirror_view(s_.tag);
+  for (int i = 0; i < np_; ++i) {
+    const auto& p = spec.particles[i];
+    for (int a = 0; a < 3; ++a) {
+      hx(i, a) = box_.wrap(a, p.x[a]);
+      hv(i, a) = p.v[a];
+      hw(i, a) = p.w[a];
+    }
+    const double m = spec.materials.material(p.material).density * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;
+    hr(i) = p.radius;
+    hm(i) = m;
+    him(i) = 1.0 / m;
+    hii(i) = 1.0 / (0.4 * m * p.radius * p.radius);  // solid sphere I = 2/5 m R²
+    hmat(i) = p.material;
+    hc(i) = p.class_id;
+    hs(i) = p.scene_id;
+    ht(i) = i;
+  }
+  Kokkos::deep_copy(s_.x, hx);
+  Kokkos::deep_copy(s_.v, hv);
+  Kokkos::deep_copy(s_.w, hw);
+  Kokkos::deep_copy(s_.radius, hr);
+  Kokkos::deep_copy(s_.mass, hm);
+  Kokkos::deep_copy(s_.inv_mass, him);
+  Kokkos::deep_copy(s_.inv_inertia, hii);
+  Kokkos::deep_copy(s_.material, hmat);
+  Kokkos::deep_copy(s_.class_id, hc);
+  Kokkos::deep_copy(s_.scene_id, hs);
+  Kokkos::deep_copy(s_.tag, ht);
+
+  const int nm = spec.materials.size();
+  coeffs_ = View<PairCoeffs**>("pair_coeffs", nm, nm);
+  auto hcoef = Kokkos::create_mirror_view(coeffs_);
+  for (int a = 0; a < nm; ++a)
+    for (int b = 0; b < nm; ++b) hcoef(a, b) = spec.materials.coeffs(a, b);
+  Kokkos::deep_copy(coeffs_, hcoef);
+  walls_ = View<Wall*>("walls", std::max(nwalls_, 1));
+  auto hwalls = Kokkos::create_mirror_view(walls_);
+  for (int k = 0; k < nwalls_; ++k) hwalls(k) = spec.walls[k];
+  Kokkos::deep_copy(walls_, hwalls);
+
+  list_.capacity = 8;
+  list_.neigh = View<int**>("neigh", np_, list_.capacity);
+  list_.nnum = IntView("nnum", np_);
+  list_.hist = HistoryView("pair_hist", np_, list_.capacity);
+  force_scatter_ = ScatterVec(s_.force);
+  torque_scatter_ = ScatterVec(s_.torque);
+}
+
+void Simulation::rebuild_neighbors() {
+  // 1. wrap periodic coordinates, 2. sort by cell, 3. build the half list, 4. carry the history over.
+  const Box box = box_;
+  auto x = s_.x;
+  Kokkos::parallel_for(
+      "sievelab::wrap", Kokkos::RangePolicy<ExecSpace>(0, np_), KOKKOS_LAMBDA(int i) {
+        for (int a = 0; a < 3; ++a) x(i, a) = box.wrap(a, x(i, a));
+      });
+  const double cutoff = 2.0 * r_max_ + skin_;
+  const CellGrid grid = make_cell_grid(box_, s_.x, np_, cutoff);
+  CellSort sorted = sort_by_cell(grid, s_.x, np_);
+  const auto perm = sorted.perm;
+  View<const size_t*> perm_c = perm;
+  s_.x = permuted(s_.x, perm);
+  s_.v = permuted(s_.v, perm);
+  s_.w = permuted(s_.w, perm);
+  s_.radius = permuted(s_.radius, perm);
+  s_.mass = permuted(s_.mass, perm);
+  s_.inv_mass = permuted(s_.inv_mass, perm);
+  s_.inv_inertia = permuted(s_.inv_inertia, perm);
+  s_.material = permuted(s_.material, perm);
+  s_.class_id = permuted(s_.class_id, perm);
+  s_.scene_id = permuted(s_.scene_id, perm);
+  s_.tag = permuted(s_.tag, perm);
+  s_.wall_hist = permuted(s_.wall_hist, perm);
+  s_.force = permuted(s_.force, perm);  // the next half kick uses them when the rebuild was called by hand
+  s_.torque = permuted(s_.torque, perm);
+  force_scatter_ = ScatterVec(s_.force);
+  torque_scatter_ = ScatterVec(s_.torque);
+
+  View<const size_t*> start = sorted.cell_start;
+  View<const int*> count = sorted.cell_count;
+  NeighborList fresh;
+  fresh.capacity = list_.capacity;
+  for (;;) {
+    fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), np_, fresh.capacity);
+    fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), np_);
+    const int need = build_half_list(grid, box_, s_.x, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
+    if (need <= fresh.capacity) break;
+    fresh.capacity = need + need / 4 + 1;
+  }
+  fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), np_, fresh.capacity);
+  if (friction_) {
+    remap_history(list_, perm_c, fresh, np_);
+  } else {
+    Kokkos::deep_copy(fresh.hist, 0.0);
+  }
+  list_ = fresh;
+  Kokkos::deep_copy(s_.x_build, s_.x);
+  ++rebuilds_;
+}
+
+void Simulation::reset_history() {
+  Kokkos::deep_copy(list_.hist, 0.0);
+  Kokkos::deep_copy(s_.wall_hist, 0.0);
+}
+
+void Simulation::compute_forces() {
+  Kokkos::deep_copy(s_.force, 0.0);
+  Kokkos::deep_copy(s_.torque, 0.0);
+  force_scatter_.reset();
+  torque_scatter_.reset();
+  PairForceKernel pk;
+  pk.x = s_.x;
+  pk.v = s_.v;
+  pk.w = s_.w;
+  pk.radius = s_.radius;
+  pk.mass = s_.mass;
+  pk.material = s_.material;
+  pk.neigh = list_.neigh;
+  pk.nnum = list_.nnum;
+  pk.hist = list_.hist;
+  pk.coeffs = coeffs_;
+  pk.force = force_scatter_;
+  pk.torque = torque_scatter_;
+  pk.box = box_;
+  pk.dt = dt_;
+  double max_ratio = reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_);
+  Kokkos::Experimental::contribute(s_.force, force_scatter_);
+  Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
+  if (nwalls_ > 0) {
+    WallForceKernel wk;
+    wk.x = s_.x;
+    wk.v = s_.v;
+    wk.w = s_.w;
+    wk.force = s_.force;
+    wk.torque = s_.torque;
+    wk.radius = s_.radius;
+    wk.mass = s_.mass;
+    wk.material = s_.material;
+    wk.scene = s_.scene_id;
+    wk.walls = walls_;
+    wk.hist = s_.wall_hist;
+    wk.coeffs = coeffs_;
+    wk.time = time_;
+    wk.dt = dt_;
+    wk.nwalls = nwalls_;
+    max_ratio = std::max(max_ratio, reduce_max_walls(wk, np_, friction_, rolling_, moving_));
+  }
+  if (max_ratio > opt_.max_overlap_ratio) check_overlap(max_ratio);
+}
+
+void Simulation::step(long n) {
+  IntegrateParams ip;
+  ip.dt = dt_;
+  for (int a = 0; a < 3; ++a) ip.g[a] = spec_.gravity[a];
+  ip.lock_rotation = opt_.lock_rotation ? 1 : 0;
+  const double half_skin2 = 0.25 * skin_ * skin_;
+  for (long k = 0; k < n; ++k) {
+    KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia, ip};
+    StepMonitor mon;
+    Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
+    if (mon.nonfinite > 0) report_nonfinite();
+    time_ += dt_;
+    ++steps_;
+    if (mon.max_disp2 > half_skin2) rebuild_neighbors();
+    compute_forces();
+    KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};
+    Kokkos::parallel_for("sievelab::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
+  }
+}
+
+void Simulation::check_overlap(double max_ratio) const {
+  // Slow path, only when the monitor tripped: find the pair on the host and name it.
+  const HostSnapshot h = snapshot();
+  std::ostringstream msg;
+  msg << "step " << steps_ << " (t = " << time_ << " s): overlap of " << 100.0 * max_ratio
+      << " % of a diameter exceeds the limit of " << 100.0 * opt_.max_overlap_ratio << " %";
+  double best = 0;
+  int bi = -1, bj = -1;
+  for (int i = 0; i < np_; ++i)
+    for (int j = i + 1; j < np_; ++j) {
+      Vec3 d = box_.min_image({h.x[i][0] - h.x[j][0], h.x[i][1] - h.x[j][1], h.x[i][2] - h.x[j][2]});
+      const double delta = h.radius[i] + h.radius[j] - norm(d);
+      const double ratio = delta / (2.0 * std::min(h.radius[i], h.radius[j]));
+      if (ratio > best) best = ratio, bi = i, bj = j;
+    }
+  if (bi >= 0 && best >= 0.99 * max_ratio) {
+    msg << " between particles " << bi << " and " << bj;
+  } else {
+    for (int i = 0; i < np_; ++i)
+      for (int k = 0; k < nwalls_; ++k) {
+        Vec3 n;
+        const double delta = spec_.walls[k].overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
+        if (delta / (2.0 * h.radius[i]) > best) best = delta / (2.0 * h.radius[i]), bi = i, bj = k;
+      }
+    msg << " between particle " << bi << " and wall " << bj;
+  }
+  msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
+  throw SimulationError(msg.str());
+}
+
+void Simulation::report_nonfinite() const {
+  const HostSnapshot h = snapshot();
+  std::ostringstream msg;
+  msg << "step " << steps_ + 1 << ": non-finite position or velocity for particle(s)";
+  int shown = 0;
+  for (int i = 0; i < np_ && shown < 10; ++i)
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(h.x[i][a]) || !std::isfinite(h.v[i][a]) || std::fabs(h.x[i][a]) > 1e30) {
+        msg << " " << i;
+        ++shown;
+        break;
+      }
+  msg << "; the run blew up (check dt = " << dt_ << " s against the rule " << dt_rule_ << " s)";
+  throw SimulationError(msg.str());
+}
+
+HostSnapshot Simulation::snapshot() const {
+  HostSnapshot h;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.v);
+  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.w);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.force);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.torque);
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.radius);
+  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.mass);
+  auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.class_id);
+  auto sc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.scene_id);
+  auto tag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.tag);
+  h.x.resize(np_), h.v.resize(np_), h.w.resize(np_), h.force.resize(np_), h.torque.resize(np_);
+  h.radius.resize(np_), h.mass.resize(np_), h.class_id.resize(np_), h.scene_id.resize(np_);
+  for (int i = 0; i < np_; ++i) {
+    const int k = tag(i);
+    for (int a = 0; a < 3; ++a) {
+      h.x[k][a] = x(i, a);
+      h.v[k][a] = v(i, a);
+      h.w[k][a] = w(i, a);
+      h.force[k][a] = f(i, a);
+      h.torque[k][a] = t(i, a);
+    }
+    h.radius[k] = r(i);
+    h.mass[k] = m(i);
+    h.class_id[k] = c(i);
+    h.scene_id[k] = sc(i);
+  }
+  return h;
+}
+
+double Simulation::kinetic_energy() const {
+  auto v = s_.v;
+  auto w = s_.w;
+  auto m = s_.mass;
+  auto ii = s_.inv_inertia;
+  double e = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::kinetic_energy", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, double& sum) {
+        const Vec3 vi = load(v, i), wi = load(w, i);
+        sum += 0.5 * m(i) * dot(vi, vi) + 0.5 * dot(wi, wi) / ii(i);
+      },
+      e);
+  return e;
+}
+
+double Simulation::elastic_energy() const {
+  auto x = s_.x;
+  auto r = s_.radius;
+  auto mat = s_.material;
+  auto neigh = list_.neigh;
+  auto nnum = list_.nnum;
+  auto coeffs = coeffs_;
+  auto walls = walls_;
+  const int nwalls = nwalls_;
+  const double t = time_;
+  const Box box = box_;
+  double e = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::elastic_energy", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, double& sum) {
+        const Vec3 xi = load(x, i);
+        for (int s = 0; s < nnum(i); ++s) {
+          const int j = neigh(i, s);
+          const double delta = r(i) + r(j) - norm(box.min_image(xi - load(x, j)));
+          if (delta > 0) sum += hertz_energy(coeffs(mat(i), mat(j)), r(i) * r(j) / (r(i) + r(j)), delta);
+        }
+        for (int k = 0; k < nwalls; ++k) {
+          Vec3 n;
+          const double delta = walls(k).overlap(xi, r(i), t, n);
+          if (delta > 0) sum += hertz_energy(coeffs(mat(i), walls(k).material), r(i), delta);
+        }
+      },
+      e);
+  return e;
+}
+
+void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const {
+  IntView pc("contacts", np_), wc("wall_contacts", np_);
+  auto x = s_.x;
+  auto r = s_.radius;
+  auto neigh = list_.neigh;
+  auto nnum = list_.nnum;
+  auto walls = walls_;
+  const int nwalls = nwalls_;
+  const double t = time_;
+  const Box box = box_;
+  Kokkos::parallel_for(
+      "sievelab::contact_counts", Kokkos::RangePolicy<ExecSpace>(0, np_), KOKKOS_LAMBDA(int i) {
+        const Vec3 xi = load(x, i);
+        for (int s = 0; s < nnum(i); ++s) {
+          const int j = neigh(i, s);
+          if (r(i) + r(j) - norm(box.min_image(xi - load(x, j))) > 0) {
+            Kokkos::atomic_increment(&pc(i));
+            Kokkos::atomic_increment(&pc(j));
+          }
+        }
+        for (int k = 0; k < nwalls; ++k) {
+          Vec3 n;
+          if (walls(k).overlap(xi, r(i), t, n) > 0) wc(i) += 1;
+        }
+      });
+  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pc);
+  auto hw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), wc);
+  const std::vector<int> tags = permutation_tags();
+  particle_contacts.assign(np_, 0);
+  wall_contacts.assign(np_, 0);
+  for (int i = 0; i < np_; ++i) {
+    particle_contacts[tags[i]] = hp(i);
+    wall_contacts[tags[i]] = hw(i);
+  }
+}
+
+std::vector<int> Simulation::permutation_tags() const {
+  auto tag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.tag);
+  return std::vector<int>(tag.data(), tag.data() + np_);
+}
+
+void Simulation::set_velocity(int tag, std::array<double, 3> vel) {
+  auto tags = permutation_tags();
+  const auto it = std::find(tags.begin(), tags.end(), tag);
+  if (it == tags.end()) throw InputError("set_velocity: no particle with tag " + std::to_string(tag));
+  const int row = static_cast<int>(it - tags.begin());
+  auto v = s_.v;
+  const double a = vel[0], b = vel[1], c = vel[2];
+  Kokkos::parallel_for(
+      "sievelab::set_velocity", Kokkos::RangePolicy<ExecSpace>(row, row + 1), KOKKOS_LAMBDA(int i) {
+        v(i, 0) = a;
+        v(i, 1) = b;
+        v(i, 2) = c;
+      });
+}
+
+std::size_t Simulation::bytes_per_particle() const {
+  // state (6 vectors, 4 scalars, 4 ints), wall history, neighbour list and pair history
+  const std::size_t state = 6 * 3 * sizeof(double) + 4 * sizeof(double) + 4 * sizeof(int);
+  const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double);
+  const std::size_t list = static_cast<std::size_t>(list_.capacity) * (sizeof(int) + 3 * sizeof(double)) + sizeof(int);
+  using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
+  const bool duplicated = std::is_same<Dup, Kokkos::Experimental::ScatterDuplicated>::value;
+  const std::size_t scatter = duplicated ? 2 * 3 * sizeof(double) * ExecSpace::concurrency() : 0;
+  return state + walls + list + scatter;
+}
+
+}  // namespace sievelab

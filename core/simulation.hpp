@@ -1,0 +1,93 @@
+#pragma once
+// The time loop of a spherical DEM system on Kokkos: state as Views (structure of arrays), half Verlet
+// list with skin, contact kernels, velocity Verlet, stability monitor.
+#include <cstdint>
+#include <vector>
+
+#include "core/system.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
+#include "kokkos_kernels/pair_forces.hpp"
+
+namespace sievelab {
+
+struct SimOptions {
+  double dt = 0;             // 0: the rule dt = 0.1·sqrt(m/k) (chapter 3.2.1)
+  bool force_dt = false;     // accept dt above 3× the rule
+  double skin = 0;           // 0: 0.1 × the largest diameter
+  bool lock_rotation = false;
+  double max_overlap_ratio = 0.2;  // stop when an overlap exceeds this fraction of the smaller diameter
+  bool warn = true;          // print warnings (dt above the rule) to stderr
+};
+
+// Particle state on the device. Rows are reordered by cell at every neighbour rebuild; `tag` keeps the
+// index the particle had in the SystemSpec.
+struct ParticleState {
+  VecView x, v, w, force, torque, x_build;
+  ScalarView radius, mass, inv_mass, inv_inertia;
+  IntView material, class_id, scene_id, tag;
+  HistoryView wall_hist;  // (particle, wall)
+};
+
+// A host copy of the state, ordered by tag (the order particles were added).
+struct HostSnapshot {
+  std::vector<std::array<double, 3>> x, v, w, force, torque;
+  std::vector<double> radius, mass;
+  std::vector<int> class_id, scene_id;
+};
+
+// The time-step rule of chapter 3.2.1: dt = 0.1·sqrt(m/k), k = Hertz secant stiffness K·sqrt(δ) at overlap
+// δ = 0.1·d for two particles of the class, minimum over classes (material, radius).
+double time_step_rule(const SystemSpec& spec);
+
+class Simulation {
+ public:
+  Simulation(const SystemSpec& spec, const SimOptions& options = {});
+
+  void step(long n = 1);
+  void rebuild_neighbors();  // also called automatically when some particle moved more than skin/2
+  void reset_history();      // forget every tangential displacement (particle–particle and particle–wall)
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double dt() const { return dt_; }
+  double dt_rule() const { return dt_rule_; }
+  double skin() const { return skin_; }
+  int size() const { return np_; }
+  long rebuilds() const { return rebuilds_; }
+  const Box& box() const { return box_; }
+  const ParticleState& state() const { return s_; }
+  const NeighborList& neighbors() const { return list_; }
+  std::size_t bytes_per_particle() const;
+
+  HostSnapshot snapshot() const;
+  double kinetic_energy() const;   // translational + rotational
+  double elastic_energy() const;   // Hertz energy of all particle–particle and particle–wall contacts
+  std::vector<int> permutation_tags() const;
+  // Contacts (overlap > 0) of each particle, ordered by tag: particle–particle and particle–wall.
+  void contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const;  // tag of each row (tests use it to see a re-sort)
+  // Set the velocity of one particle (by tag) — for tests that launch particles.
+  void set_velocity(int tag, std::array<double, 3> v);
+
+ private:
+  void upload(const SystemSpec& spec);
+  void compute_forces();
+  void check_overlap(double max_ratio) const;
+  void report_nonfinite() const;
+
+  SystemSpec spec_;
+  SimOptions opt_;
+  Box box_;
+  int np_ = 0;
+  int nwalls_ = 0;
+  double dt_ = 0, dt_rule_ = 0, skin_ = 0, time_ = 0;
+  long steps_ = 0, rebuilds_ = 0;
+  bool friction_ = false, rolling_ = false, moving_ = false;
+  double r_max_ = 0;
+  ParticleState s_;
+  NeighborList list_;
+  View<PairCoeffs**> coeffs_;
+  View<Wall*> walls_;
+  ScatterVec force_scatter_, torque_scatter_;
+};
+
+}  // namespace sievelab

@@ -1,0 +1,105 @@
+#include "core/system.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace sievelab {
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+Vec3 to_vec(std::array<double, 3> a) { return {a[0], a[1], a[2]}; }
+Vec3 unit(std::array<double, 3> a, const char* what) {
+  const Vec3 v = to_vec(a);
+  const double l = std::sqrt(dot(v, v));
+  if (!(l > 0) || !std::isfinite(l)) throw InputError(std::string(what) + " must be a non-zero finite vector");
+  return (1.0 / l) * v;
+}
+bool finite3(std::array<double, 3> a) { return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]); }
+}  // namespace
+
+void SystemSpec::set_box(std::array<double, 3> lo, std::array<double, 3> hi, std::array<bool, 3> periodic) {
+  for (int a = 0; a < 3; ++a) {
+    if (!(hi[a] > lo[a]) || !std::isfinite(lo[a]) || !std::isfinite(hi[a]))
+      throw InputError("box: axis " + std::string(1, "xyz"[a]) + " needs hi > lo (got lo = " + num(lo[a]) +
+                       ", hi = " + num(hi[a]) + ")");
+    box.lo[a] = lo[a];
+    box.hi[a] = hi[a];
+    box.periodic[a] = periodic[a] ? 1 : 0;
+  }
+}
+
+int SystemSpec::add_particle(const ParticleSpec& p) {
+  const std::string who = "particle " + std::to_string(particles.size()) + ": ";
+  if (!std::isfinite(p.radius) || p.radius <= 0)
+    throw InputError(who + "radius = " + num(p.radius) + " must be > 0 (m)");
+  if (p.material < 0 || p.material >= materials.size())
+    throw InputError(who + "material index " + std::to_string(p.material) + " is not defined");
+  if (!finite3(p.x) || !finite3(p.v) || !finite3(p.w)) throw InputError(who + "position and velocities must be finite");
+  if (p.scene_id < 0) throw InputError(who + "scene_id must be >= 0");
+  particles.push_back(p);
+  return static_cast<int>(particles.size()) - 1;
+}
+
+int SystemSpec::add_wall(const Wall& w) {
+  const std::string who = "wall " + std::to_string(walls.size()) + ": ";
+  if (w.material < 0 || w.material >= materials.size())
+    throw InputError(who + "material index " + std::to_string(w.material) + " is not defined");
+  if (w.type == static_cast<int>(WallType::Rectangle) && !(w.half_u > 0 && w.half_w > 0))
+    throw InputError(who + "rectangle half-lengths must be > 0");
+  if (w.type == static_cast<int>(WallType::CylinderInside) && !(w.radius > 0))
+    throw InputError(who + "cylinder radius = " + num(w.radius) + " must be > 0");
+  if (!(w.amplitude >= 0) || !(w.frequency >= 0) || !std::isfinite(w.amplitude) || !std::isfinite(w.frequency))
+    throw InputError(who + "vibration amplitude and frequency must be finite and >= 0");
+  walls.push_back(w);
+  return static_cast<int>(walls.size()) - 1;
+}
+
+Wall plane_wall(std::array<double, 3> point, std::array<double, 3> normal, int material) {
+  Wall w;
+  w.type = static_cast<int>(WallType::Plane);
+  w.p = to_vec(point);
+  w.n = unit(normal, "plane normal");
+  w.material = material;
+  return w;
+}
+
+Wall rectangle_wall(std::array<double, 3> centre, std::array<double, 3> u, double half_u, std::array<double, 3> w_axis,
+                    double half_w, int material) {
+  Wall w;
+  w.type = static_cast<int>(WallType::Rectangle);
+  w.p = to_vec(centre);
+  w.u = unit(u, "rectangle axis u");
+  w.w = unit(w_axis, "rectangle axis w");
+  if (std::fabs(dot(w.u, w.w)) > 1e-9) throw InputError("rectangle axes u and w must be perpendicular");
+  w.n = cross(w.u, w.w);
+  w.half_u = half_u;
+  w.half_w = half_w;
+  w.material = material;
+  return w;
+}
+
+Wall cylinder_inside_wall(std::array<double, 3> axis_point, std::array<double, 3> axis, double radius, int material) {
+  Wall w;
+  w.type = static_cast<int>(WallType::CylinderInside);
+  w.p = to_vec(axis_point);
+  w.n = unit(axis, "cylinder axis");
+  w.radius = radius;
+  w.material = material;
+  return w;
+}
+
+void set_vibration(Wall& wall, double amplitude, double frequency, std::array<double, 3> dir, double start_time) {
+  wall.amplitude = amplitude;
+  wall.frequency = frequency;
+  wall.dir = unit(dir, "vibration direction");
+  wall.start_time = start_time;
+}
+
+}  // namespace sievelab

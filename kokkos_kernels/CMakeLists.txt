@@ -1,0 +1,4 @@
+# Every loop over particles or contacts: portable, header-only Kokkos code (no files, no TOML, no CUDA calls).
+add_library(sievelab_kernels INTERFACE)
+target_include_directories(sievelab_kernels INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sievelab_kernels INTERFACE Kokkos::kokkos)

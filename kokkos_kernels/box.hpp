@@ -1,0 +1,36 @@
+#pragma once
+// The simulation box: periodic axes and the minimum-image convention.
+#include "kokkos_kernels/types.hpp"
+
+namespace sievelab {
+
+struct Box {
+  double lo[3] = {0, 0, 0};
+  double hi[3] = {0, 0, 0};
+  int periodic[3] = {0, 0, 0};
+
+  KOKKOS_INLINE_FUNCTION double length(int a) const { return hi[a] - lo[a]; }
+
+  // Shortest vector between two points on periodic axes (the box is at least two cut-offs long there).
+  KOKKOS_INLINE_FUNCTION Vec3 min_image(Vec3 d) const {
+    double c[3] = {d.x, d.y, d.z};
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[a]) {
+        const double l = hi[a] - lo[a];
+        c[a] -= l * Kokkos::Experimental::floor(c[a] / l + 0.5);
+      }
+    }
+    return {c[0], c[1], c[2]};
+  }
+
+  // Wraps a coordinate into [lo, hi) on periodic axes.
+  KOKKOS_INLINE_FUNCTION double wrap(int a, double c) const {
+    if (!periodic[a]) return c;
+    const double l = hi[a] - lo[a];
+    double r = c - l * Kokkos::Experimental::floor((c - lo[a]) / l);
+    if (r >= hi[a]) r -= l;
+    return r;
+  }
+};
+
+}  // namespace sievelab

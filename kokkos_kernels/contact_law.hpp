@@ -1,0 +1,84 @@
+#pragma once
+// The contact force law of the thesis, written once for particle-particle and particle-wall contacts.
+//   normal:      Eq. 3.3 (Tsuji-type damping, dimensionless γn) or Eq. 4.3 (Brilliantov-type, γn in s)
+//   tangential:  Eq. 4.4 (Mindlin–Deresiewicz, ξs,max = μs(2−σ)/(2(1−σ))·ξn), history ξ per contact
+//   rolling:     Eq. 3.5 (M_r = −μr·R·|Fn|·ω̂)
+// A wall is a particle of infinite radius and mass: R̄ = R_i, m* = m_i (chapter 3.2.1).
+#include "kokkos_kernels/types.hpp"
+
+namespace sievelab {
+
+enum class DampingLaw : int { Tsuji = 0, Brilliantov = 1 };
+
+// Coefficients of one material pair, precomputed on the host (core/materials.cpp).
+struct PairCoeffs {
+  double e_eff = 0;        // E/(1−σ²) of the pair (for identical materials exactly the thesis's E/(1−σ²))
+  double shear_ratio = 0;  // (2−σ)/(2(1−σ)), Eq. 4.4
+  double gamma_n = 0;      // Eq. 3.3: dimensionless; Eq. 4.3: seconds
+  double mu_s = 0;         // sliding friction
+  double mu_r = 0;         // rolling friction (dimensionless, multiplies R_i, Eq. 3.5)
+  int damping = 0;         // DampingLaw
+};
+
+// Hertz constant K in F = K·δ^1.5 (Eq. 3.3 / 4.3): K = 2E√R̄ / (3(1−σ²)).
+KOKKOS_INLINE_FUNCTION double hertz_constant(const PairCoeffs& c, double r_eff) {
+  return (2.0 / 3.0) * c.e_eff * Kokkos::Experimental::sqrt(r_eff);
+}
+
+// Magnitude of the normal force along n (positive = repulsive), clamped at zero.
+// delta > 0 overlap, vn = (v_i − v_j)·n with n pointing from j to i (negative while approaching).
+KOKKOS_INLINE_FUNCTION double normal_force(const PairCoeffs& c, double r_eff, double m_eff, double delta,
+                                           double vn) {
+  const double sqrt_r = Kokkos::Experimental::sqrt(r_eff);
+  const double sqrt_d = Kokkos::Experimental::sqrt(delta);
+  const double elastic = (2.0 / 3.0) * c.e_eff * sqrt_r * delta * sqrt_d;
+  double damping;
+  if (c.damping == static_cast<int>(DampingLaw::Tsuji)) {
+    // Eq. 3.3: γn·(m*·(3E/(1−σ²))·√R̄·δ^½)^½·(V·n)
+    damping = c.gamma_n * Kokkos::Experimental::sqrt(m_eff * 3.0 * c.e_eff * sqrt_r * sqrt_d) * vn;
+  } else {
+    // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
+    damping = c.gamma_n * c.e_eff * sqrt_r * sqrt_d * vn;
+  }
+  const double fn = elastic - damping;
+  return fn > 0.0 ? fn : 0.0;
+}
+
+// Elastic energy stored in a Hertz contact, ∫K δ^1.5 dδ = (2/5) K δ^2.5 (energy observer).
+KOKKOS_INLINE_FUNCTION double hertz_energy(const PairCoeffs& c, double r_eff, double delta) {
+  return 0.4 * hertz_constant(c, r_eff) * delta * delta * Kokkos::Experimental::sqrt(delta);
+}
+
+// Tangential force of Eq. 4.4 from the tangential displacement ξ (history), updated in place:
+// ξ is first rotated onto the current tangent plane (magnitude kept), then advanced by vt·dt, and capped at
+// ξs,max when sliding. Returns the force on particle i.
+KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const PairCoeffs& c, double fn, double delta, Vec3 n, Vec3 vt,
+                                             double dt, Vec3& xi) {
+  // project the stored displacement onto the tangent plane, keeping its length
+  const double len0 = norm(xi);
+  xi = xi - dot(xi, n) * n;
+  const double len1 = norm(xi);
+  if (len1 > 0.0) xi = (len0 / len1) * xi;
+  xi = xi + dt * vt;
+  const double xi_len = norm(xi);
+  const double xi_max = c.mu_s * c.shear_ratio * delta;  // Eq. 4.4
+  if (xi_len <= 0.0 || xi_max <= 0.0 || fn <= 0.0) return {0.0, 0.0, 0.0};
+  const Vec3 dir = (1.0 / xi_len) * xi;
+  double ratio = xi_len / xi_max;
+  if (ratio >= 1.0) {
+    xi = xi_max * dir;  // sliding: the spring does not stretch beyond ξs,max
+    ratio = 1.0;
+  }
+  const double one_minus = 1.0 - ratio;
+  const double magnitude = c.mu_s * fn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus));
+  return -magnitude * dir;
+}
+
+// Rolling resistance torque of Eq. 3.5 on a particle of radius r and angular velocity w.
+KOKKOS_INLINE_FUNCTION Vec3 rolling_torque(const PairCoeffs& c, double r, double fn, Vec3 w) {
+  const double wl = norm(w);
+  if (wl <= 0.0) return {0.0, 0.0, 0.0};
+  return (-c.mu_r * r * fn / wl) * w;
+}
+
+}  // namespace sievelab

@@ -1,0 +1,67 @@
+#pragma once
+// Velocity-Verlet integration of translation and rotation (Eq. 3.1, 3.2 / 4.1, 4.2), split into the
+// half kick + drift before the forces and the half kick after them.
+#include "kokkos_kernels/types.hpp"
+
+namespace sievelab {
+
+// Largest squared displacement since the last neighbour build and the number of non-finite coordinates.
+struct StepMonitor {
+  double max_disp2;
+  int nonfinite;
+  KOKKOS_INLINE_FUNCTION StepMonitor() : max_disp2(0.0), nonfinite(0) {}
+  KOKKOS_INLINE_FUNCTION void operator+=(const StepMonitor& o) {
+    if (o.max_disp2 > max_disp2) max_disp2 = o.max_disp2;
+    nonfinite += o.nonfinite;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile StepMonitor& o) volatile {
+    if (o.max_disp2 > max_disp2) max_disp2 = o.max_disp2;
+    nonfinite += o.nonfinite;
+  }
+};
+
+struct IntegrateParams {
+  double dt = 0;
+  double g[3] = {0, 0, 0};
+  int lock_rotation = 0;
+};
+
+struct KickDriftKernel {
+  VecView x, v, w, force, torque, x_build;
+  ScalarView inv_mass, inv_inertia;
+  IntegrateParams p;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, StepMonitor& mon) const {
+    const double h = 0.5 * p.dt;
+    double d2 = 0.0;
+    bool bad = false;
+    for (int a = 0; a < 3; ++a) {
+      const double va = v(i, a) + h * (force(i, a) * inv_mass(i) + p.g[a]);
+      v(i, a) = va;
+      const double xa = x(i, a) + p.dt * va;
+      x(i, a) = xa;
+      const double da = xa - x_build(i, a);
+      d2 += da * da;
+      if (!(xa == xa) || !(va == va) || Kokkos::Experimental::fabs(xa) > 1e30) bad = true;
+      if (!p.lock_rotation) w(i, a) += h * torque(i, a) * inv_inertia(i);
+    }
+    if (d2 > mon.max_disp2) mon.max_disp2 = d2;
+    if (bad) mon.nonfinite += 1;
+  }
+};
+
+struct KickKernel {
+  VecView v, w, force, torque;
+  ScalarView inv_mass, inv_inertia;
+  IntegrateParams p;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    const double h = 0.5 * p.dt;
+    for (int a = 0; a < 3; ++a) {
+      v(i, a) += h * (force(i, a) * inv_mass(i) + p.g[a]);
+      if (!p.lock_rotation) w(i, a) += h * torque(i, a) * inv_inertia(i);
+    }
+  }
+};
+
+}  // namespace sievelab

@@ -1,0 +1,204 @@
+#pragma once
+// Cell binning, sorting by cell and the half Verlet list (pairs i < j within r_i + r_j + skin).
+// Rebuilt only when some particle moved more than skin/2 since the last build (see integrate.hpp).
+#include <Kokkos_Sort.hpp>
+
+#include "kokkos_kernels/box.hpp"
+
+namespace sievelab {
+
+struct NeighborList {
+  View<int**> neigh;  // (particle, slot) → partner index, partner > particle
+  IntView nnum;       // partners per particle
+  HistoryView hist;   // tangential displacement per (particle, slot), Eq. 4.4
+  int capacity = 0;
+};
+
+// A regular grid of cells at least one cut-off wide (cut-off = 2·r_max + skin).
+struct CellGrid {
+  double lo[3] = {0, 0, 0};
+  double size[3] = {1, 1, 1};
+  int n[3] = {1, 1, 1};
+  int periodic[3] = {0, 0, 0};
+
+  KOKKOS_INLINE_FUNCTION int coord(int a, double c) const {
+    int k = static_cast<int>(Kokkos::Experimental::floor((c - lo[a]) / size[a]));
+    if (periodic[a]) {
+      k %= n[a];
+      if (k < 0) k += n[a];
+    } else {
+      k = k < 0 ? 0 : (k >= n[a] ? n[a] - 1 : k);
+    }
+    return k;
+  }
+  KOKKOS_INLINE_FUNCTION int index(int cx, int cy, int cz) const { return (cz * n[1] + cy) * n[0] + cx; }
+  int count() const { return n[0] * n[1] * n[2]; }
+};
+
+// Chooses the grid: periodic axes span the box; other axes span the particles' bounding box.
+inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double cutoff) {
+  CellGrid g;
+  for (int a = 0; a < 3; ++a) {
+    double lo = box.lo[a], hi = box.hi[a];
+    if (!box.periodic[a]) {
+      Kokkos::MinMaxScalar<double> mm;
+      Kokkos::parallel_reduce(
+          "sievelab::bbox", Kokkos::RangePolicy<ExecSpace>(0, np),
+          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& r) {
+            const double c = x(i, a);
+            if (c < r.min_val) r.min_val = c;
+            if (c > r.max_val) r.max_val = c;
+          },
+          Kokkos::MinMax<double>(mm));
+      lo = mm.min_val;
+      hi = mm.max_val + 1e-12 * (1.0 + Kokkos::Experimental::fabs(mm.max_val));
+      if (np == 0) lo = hi = 0.0;
+    }
+    const double len = hi - lo;
+    int n = static_cast<int>(len / cutoff);
+    if (n < 1) n = 1;
+    if (n > 1024) n = 1024;  // very sparse, very tall domains: keep the grid small
+    g.lo[a] = lo;
+    g.n[a] = n;
+    g.size[a] = box.periodic[a] ? len / n : (len > 0 ? len / n : 1.0);
+    if (!box.periodic[a] && g.size[a] < cutoff) g.size[a] = cutoff;
+    g.periodic[a] = box.periodic[a];
+  }
+  return g;
+}
+
+// The sort of particles by cell: the permutation (new row → old row) and each cell's range of rows.
+struct CellSort {
+  View<size_t*> perm;
+  View<size_t*> cell_start;
+  View<const int*> cell_count;
+};
+
+inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, int np) {
+  using KeyView = View<int*>;
+  KeyView keys(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sievelab::cell_key"), np);
+  Kokkos::parallel_for(
+      "sievelab::cell_key", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        keys(i) = g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
+      });
+  Kokkos::BinSort<KeyView, Kokkos::BinOp1D<KeyView>> sorter(
+      keys, Kokkos::BinOp1D<KeyView>(g.count(), 0, g.count()), false);
+  sorter.create_permute_vector();
+  return {sorter.get_permute_vector(), sorter.get_bin_offsets(), sorter.get_bin_count()};
+}
+
+// Gathers rows of a per-particle view into the sorted order: out(i) = in(perm(i)).
+template <class V, class P>
+V permuted(const V& in, const P& perm) {
+  V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, in.label()), in.layout());
+  const int np = static_cast<int>(perm.extent(0));
+  Kokkos::parallel_for(
+      "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        const int src = static_cast<int>(perm(i));
+        if constexpr (V::rank == 1) {
+          out(i) = in(src);
+        } else if constexpr (V::rank == 2) {
+          for (size_t c = 0; c < in.extent(1); ++c) out(i, c) = in(src, c);
+        } else {
+          for (size_t c = 0; c < in.extent(1); ++c)
+            for (size_t d = 0; d < in.extent(2); ++d) out(i, c, d) = in(src, c, d);
+        }
+      });
+  return out;
+}
+
+// Fills the half list for particles already sorted by cell. Returns the largest partner count, so that
+// the caller can grow the list and build again when it did not fit.
+inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, const ScalarView& radius,
+                           const IntView& scene, int np, double skin, const View<const size_t*>& cell_start,
+                           const View<const int*>& cell_count, NeighborList& list) {
+  auto neigh = list.neigh;
+  auto nnum = list.nnum;
+  const int cap = list.capacity;
+  int max_count = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::half_list", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i, int& mx) {
+        const Vec3 xi = load(x, i);
+        const double ri = radius(i);
+        const int si = scene(i);
+        const int c[3] = {g.coord(0, xi.x), g.coord(1, xi.y), g.coord(2, xi.z)};
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+          if (g.periodic[a] && g.n[a] < 3) {  // every cell of a short periodic axis, each once
+            lo[a] = 0;
+            hi[a] = g.n[a] - 1;
+          } else {
+            lo[a] = c[a] - 1;
+            hi[a] = c[a] + 1;
+          }
+        }
+        int count = 0;
+        for (int dz = lo[2]; dz <= hi[2]; ++dz)
+          for (int dy = lo[1]; dy <= hi[1]; ++dy)
+            for (int dx = lo[0]; dx <= hi[0]; ++dx) {
+              int cc[3] = {dx, dy, dz};
+              bool inside = true;
+              for (int a = 0; a < 3; ++a) {
+                if (g.periodic[a] && g.n[a] >= 3) {
+                  cc[a] = (cc[a] + g.n[a]) % g.n[a];
+                } else if (cc[a] < 0 || cc[a] >= g.n[a]) {
+                  inside = false;
+                }
+              }
+              if (!inside) continue;
+              const int cell = g.index(cc[0], cc[1], cc[2]);
+              const int begin = static_cast<int>(cell_start(cell));
+              const int end = begin + cell_count(cell);
+              for (int j = begin; j < end; ++j) {
+                if (j <= i || scene(j) != si) continue;
+                const Vec3 d = box.min_image(xi - load(x, j));
+                const double cut = ri + radius(j) + skin;
+                if (dot(d, d) < cut * cut) {
+                  if (count < cap) neigh(i, count) = j;
+                  ++count;
+                }
+              }
+            }
+        nnum(i) = count < cap ? count : cap;
+        if (count > mx) mx = count;
+      },
+      Kokkos::Max<int>(max_count));
+  return max_count;
+}
+
+// Carries the tangential history across a rebuild. The old list is indexed in the old order; perm maps new
+// index → old index. A pair found under either partner keeps its ξ (ξ_ji = −ξ_ij).
+inline void remap_history(const NeighborList& old_list, const View<const size_t*>& perm, NeighborList& list,
+                          int np) {
+  auto on = old_list.neigh;
+  auto onum = old_list.nnum;
+  auto oh = old_list.hist;
+  auto nn = list.neigh;
+  auto nnum = list.nnum;
+  auto nh = list.hist;
+  Kokkos::parallel_for(
+      "sievelab::remap_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        const int io = static_cast<int>(perm(i));
+        for (int s = 0; s < nnum(i); ++s) {
+          const int jo = static_cast<int>(perm(nn(i, s)));
+          double h0 = 0, h1 = 0, h2 = 0;
+          bool found = false;
+          for (int t = 0; t < onum(io) && !found; ++t)
+            if (on(io, t) == jo) {
+              h0 = oh(io, t, 0), h1 = oh(io, t, 1), h2 = oh(io, t, 2);
+              found = true;
+            }
+          for (int t = 0; t < onum(jo) && !found; ++t)
+            if (on(jo, t) == io) {
+              h0 = -oh(jo, t, 0), h1 = -oh(jo, t, 1), h2 = -oh(jo, t, 2);
+              found = true;
+            }
+          nh(i, s, 0) = h0;
+          nh(i, s, 1) = h1;
+          nh(i, s, 2) = h2;
+        }
+      });
+}
+
+}  // namespace sievelab

@@ -1,0 +1,142 @@
+#!/usr/bin/env bash
+# sievelab set-up: Debian packages, Kokkos 3.4.01 from Debian's trilinos source, and the project build.
+#
+#   scripts/setup.sh [--backend serial|openmp|cuda] [--build-type Release|Debug] [--no-build]
+#
+# serial (default, CI)   build/         Kokkos Serial
+# openmp                 build-openmp/  Kokkos OpenMP + Serial
+# cuda                   build-cuda/    Kokkos CUDA (nvcc at /usr/local/cuda, sm_90) + Serial host space
+#
+# Everything is cached: the trilinos tarball under ${SIEVELAB_CACHE:-~/.cache/sievelab}, the Kokkos
+# source and install prefix under .deps/ (git-ignored). A second run only re-runs the incremental build.
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BACKEND=serial
+BUILD_TYPE=Release
+DO_BUILD=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --backend) BACKEND="${2:?--backend needs serial, openmp or cuda}"; shift 2 ;;
+    --backend=*) BACKEND="${1#--backend=}"; shift ;;
+    --build-type) BUILD_TYPE="${2:?}"; shift 2 ;;
+    --no-build) DO_BUILD=0; shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+case "$BACKEND" in serial|openmp|cuda) ;; *)
+  echo "setup.sh: unknown backend '$BACKEND' (expected serial, openmp or cuda)" >&2; exit 2 ;;
+esac
+
+log() { printf '[setup] %s\n' "$*"; }
+JOBS=$(nproc 2>/dev/null || echo 2)
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+
+# ---------------------------------------------------------------- 1. Debian packages
+# What each one is for is listed in README.md ("Libraries").
+PACKAGES=(
+  build-essential cmake dpkg-dev ca-certificates xz-utils
+  libgtest-dev libgmock-dev
+  nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
+  libhdf5-dev libeigen3-dev libfftw3-dev
+  libsvm-dev libsvm-tools liblbfgspp-dev
+  libpng-dev libosmesa6-dev libopenvdb-dev ffmpeg gnuplot-nox
+  python3 python3-numpy python3-sklearn
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+SRC_LIST=/etc/apt/sources.list.d/sievelab-deb-src.sources
+need_update=0
+if ! grep -rqs "^Types:.*deb-src" /etc/apt/sources.list.d/ && ! grep -qs "^deb-src .*bookworm" /etc/apt/sources.list; then
+  log "adding a deb-src entry for bookworm ($SRC_LIST)"
+  $SUDO tee "$SRC_LIST" >/dev/null <<'EOF'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+EOF
+  need_update=1
+fi
+if [ ${#missing[@]} -gt 0 ] || [ $need_update -eq 1 ]; then
+  log "apt-get update"
+  $SUDO apt-get update -qq
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  log "installing: ${missing[*]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# ---------------------------------------------------------------- 2. Kokkos 3.4.01 source
+CACHE=${SIEVELAB_CACHE:-$HOME/.cache/sievelab}
+DEPS="$ROOT/.deps"
+KSRC="$DEPS/kokkos-3.4.01-src"
+mkdir -p "$CACHE" "$DEPS"
+TARBALL="$CACHE/trilinos_13.2.0.orig.tar.gz"
+if [ ! -s "$TARBALL" ]; then
+  log "downloading Debian's trilinos 13.2 source (166 MB, once) into $CACHE"
+  tmpdl=$(mktemp -d "$CACHE/dl.XXXXXX")
+  (cd "$tmpdl" && apt-get source --download-only trilinos >/dev/null 2>&1) || {
+    # apt-get source needs an updated list that includes the deb-src entry
+    $SUDO apt-get update -qq
+    (cd "$tmpdl" && apt-get source --download-only trilinos >/dev/null)
+  }
+  mv "$tmpdl"/trilinos_13.2.0.orig.tar.gz "$TARBALL"
+  rm -rf "$tmpdl"
+fi
+shopt -s nullglob
+PATCHES=("$ROOT"/scripts/kokkos-patches/*.patch)
+PATCH_HASH=$( { echo v1; for p in "${PATCHES[@]}"; do cat "$p"; done; } | sha1sum | cut -c1-12)
+if [ ! -f "$KSRC/.sievelab-stamp-$PATCH_HASH" ]; then
+  log "extracting packages/kokkos and applying scripts/kokkos-patches"
+  rm -rf "$KSRC" "$KSRC.tmp"
+  mkdir -p "$KSRC.tmp"
+  tar xzf "$TARBALL" -C "$KSRC.tmp" --strip-components=3 --wildcards '*/packages/kokkos/*'
+  grep -q "3.4.01" "$KSRC.tmp/master_history.txt" || { echo "setup.sh: the trilinos tarball does not hold Kokkos 3.4.01" >&2; exit 1; }
+  for p in "${PATCHES[@]}"; do
+    patch -d "$KSRC.tmp" -p1 --quiet --forward < "$p" || { echo "setup.sh: patch $p does not apply" >&2; exit 1; }
+  done
+  touch "$KSRC.tmp/.sievelab-stamp-$PATCH_HASH"
+  mv "$KSRC.tmp" "$KSRC"
+fi
+
+# ---------------------------------------------------------------- 3. Kokkos build for the backend
+KPREFIX="$DEPS/kokkos-$BACKEND"
+KBUILD="$DEPS/build-kokkos-$BACKEND"
+KOPTS=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_STANDARD=17 -DKokkos_ENABLE_SERIAL=ON
+       -DKokkos_ENABLE_TESTS=OFF -DKokkos_ENABLE_EXAMPLES=OFF -DBUILD_SHARED_LIBS=OFF
+       -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
+case "$BACKEND" in
+  openmp) KOPTS+=(-DKokkos_ENABLE_OPENMP=ON) ;;
+  cuda)
+    CUDA_HOME=${CUDA_HOME:-/usr/local/cuda}
+    [ -x "$CUDA_HOME/bin/nvcc" ] || { echo "setup.sh: --backend cuda needs nvcc at $CUDA_HOME/bin/nvcc" >&2; exit 1; }
+    export PATH="$CUDA_HOME/bin:$PATH"
+    KOPTS+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ARCH_HOPPER90=ON
+            -DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper" -DCUDAToolkit_ROOT="$CUDA_HOME") ;;
+esac
+KOPT_HASH=$(printf '%s\n' "${KOPTS[@]}" "$PATCH_HASH" | sha1sum | cut -c1-12)
+if [ ! -f "$KPREFIX/.sievelab-stamp-$KOPT_HASH" ]; then
+  log "building Kokkos 3.4.01 ($BACKEND) into $KPREFIX (a few minutes, once)"
+  rm -rf "$KBUILD" "$KPREFIX"
+  cmake -S "$KSRC" -B "$KBUILD" -DCMAKE_INSTALL_PREFIX="$KPREFIX" "${KOPTS[@]}" >"$DEPS/kokkos-$BACKEND-configure.log" 2>&1 \
+    || { tail -30 "$DEPS/kokkos-$BACKEND-configure.log" >&2; exit 1; }
+  cmake --build "$KBUILD" -j "$JOBS" >"$DEPS/kokkos-$BACKEND-build.log" 2>&1 \
+    || { tail -40 "$DEPS/kokkos-$BACKEND-build.log" >&2; exit 1; }
+  cmake --install "$KBUILD" >/dev/null
+  touch "$KPREFIX/.sievelab-stamp-$KOPT_HASH"
+fi
+
+# ---------------------------------------------------------------- 4. the project
+[ $DO_BUILD -eq 1 ] || { log "Kokkos ($BACKEND) is in $KPREFIX"; exit 0; }
+case "$BACKEND" in serial) BDIR="$ROOT/build" ;; *) BDIR="$ROOT/build-$BACKEND" ;; esac
+POPTS=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DKokkos_ROOT="$KPREFIX" -DSIEVELAB_BACKEND="$BACKEND")
+[ "$BACKEND" = cuda ] && POPTS+=(-DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper")
+log "building sievelab ($BACKEND, $BUILD_TYPE) in $BDIR"
+cmake -S "$ROOT" -B "$BDIR" "${POPTS[@]}" >/dev/null
+cmake --build "$BDIR" -j "$JOBS"
+log "done: $BDIR/sievelab"

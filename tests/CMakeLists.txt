@@ -1,0 +1,21 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# DEM tests: written once against the default execution space, run on whichever backend Kokkos was built
+# for (Cabana's one-test-for-all-backends idea); kokkos_test_main.cpp initialises Kokkos.
+add_executable(sievelab_dem_tests
+  kokkos_test_main.cpp
+  dem/test_contact_law.cpp
+  dem/test_hertz_impact.cpp
+  dem/test_restitution.cpp
+  dem/test_friction.cpp
+  dem/test_rolling.cpp
+  dem/test_energy.cpp
+  dem/test_neighbor_list.cpp
+  dem/test_vibrating_wall.cpp
+  dem/test_settled_bed.cpp
+  dem/test_input_validation.cpp
+)
+target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS dem)

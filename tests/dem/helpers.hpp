@@ -1,0 +1,42 @@
+#pragma once
+// Small systems shared by the DEM tests. References are computed in the tests from closed forms, never from
+// the engine.
+#include <cmath>
+
+#include "core/simulation.hpp"
+
+namespace sievelab::test {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Props {
+  double radius = 1e-3, density = 2500, E = 1e7, poisson = 0.3;
+  double gamma_n = 0, mu_s = 0, mu_r = 0;
+  DampingLaw law = DampingLaw::Tsuji;
+};
+
+inline double mass(const Props& p) { return p.density * 4.0 / 3.0 * kPi * std::pow(p.radius, 3); }
+// K = 2E√R̄/(3(1−σ²)) written out independently of contact_law.hpp.
+inline double hertz_K(const Props& p, double r_eff) {
+  return 2.0 * p.E * std::sqrt(r_eff) / (3.0 * (1.0 - p.poisson * p.poisson));
+}
+
+// An open box (no periodic axes) with one material whose every pair uses the law in `p`.
+inline SystemSpec empty_system(const Props& p, double half = 0.05) {
+  SystemSpec s;
+  s.set_box({-half, -half, -half}, {half, half, half}, {false, false, false});
+  s.materials.add({"m", p.density, p.E, p.poisson});
+  s.materials.set_default({p.law, p.gamma_n, p.mu_s, p.mu_r});
+  s.gravity = {0, 0, 0};
+  return s;
+}
+
+inline ParticleSpec sphere(const Props& p, std::array<double, 3> x, std::array<double, 3> v = {0, 0, 0}) {
+  ParticleSpec q;
+  q.x = x;
+  q.v = v;
+  q.radius = p.radius;
+  return q;
+}
+
+}  // namespace sievelab::test
