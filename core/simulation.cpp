@@ -89,7 +89,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   if (!(opt_.dt >= 0) || !std::isfinite(opt_.dt)) throw InputError("dt = " + num(opt_.dt) + " must be >= 0 (0: the rule)");
   if (dt_ > 3.0 * dt_rule_ && !opt_.force_dt)
     throw InputError("dt = " + num(dt_) + " s exceeds the stability limit 3 x dt_rule = " + num(3.0 * dt_rule_) +
-                     " s (dt_rule = 0.1*sqrt(m/k) = " + num(dt_rule_) + " s, chapter 3.2.1); pass force_dt to run anyway");
+                     " s (dt_rule = 0.1*sqrt(m/k) = " + num(dt_rule_) + " s, chapter 3.2.1); force it with --force-dt (SimOptions::force_dt)");
   if (dt_ > dt_rule_ && opt_.warn)
     std::cerr << "sievelab: warning: dt = " << dt_ << " s is above the rule dt_rule = " << dt_rule_ << " s\n";
   for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
@@ -246,10 +246,13 @@ void Simulation::reset_history() {
 }
 
 void Simulation::compute_forces() {
-  Kokkos::deep_copy(s_.force, 0.0);
-  Kokkos::deep_copy(s_.torque, 0.0);
-  force_scatter_.reset();
-  torque_scatter_.reset();
+  // Force and torque arrays are zero here: the kick-drift kernel cleared them after using them (and the
+  // constructor allocates them zeroed). Per-thread copies of a duplicated ScatterView are cleared here.
+  using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
+  if (std::is_same<Dup, Kokkos::Experimental::ScatterDuplicated>::value) {
+    force_scatter_.reset_except(s_.force);
+    torque_scatter_.reset_except(s_.torque);
+  }
   PairForceKernel pk;
   pk.x = s_.x;
   pk.v = s_.v;

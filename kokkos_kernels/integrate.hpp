@@ -26,6 +26,7 @@ struct IntegrateParams {
   int lock_rotation = 0;
 };
 
+// Half kick with the last forces, drift, then zero the force and torque arrays for the next accumulation.
 struct KickDriftKernel {
   VecView x, v, w, force, torque, x_build;
   ScalarView inv_mass, inv_inertia;
@@ -44,6 +45,8 @@ struct KickDriftKernel {
       d2 += da * da;
       if (!(xa == xa) || !(va == va) || Kokkos::Experimental::fabs(xa) > 1e30) bad = true;
       if (!p.lock_rotation) w(i, a) += h * torque(i, a) * inv_inertia(i);
+      force(i, a) = 0.0;  // used: the force kernels accumulate this step's forces from zero
+      torque(i, a) = 0.0;
     }
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
     if (bad) mon.nonfinite += 1;
