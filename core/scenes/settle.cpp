@@ -8,7 +8,7 @@ namespace sievelab {
 
 SystemSpec settle_scene(const SettleParams& p) {
   if (p.n <= 0) throw InputError("settle: n = " + std::to_string(p.n) + " must be > 0");
-  if (!(p.spacing - p.jitter >= p.diameter))
+  if (!(p.spacing - 2 * p.jitter >= p.diameter))
     throw InputError("settle: lattice spacing minus jitter must be at least one diameter");
   const int per_row = static_cast<int>(std::floor(p.side / p.spacing + 1e-9));
   if (per_row < 1) throw InputError("settle: the box side is smaller than the lattice spacing");
@@ -25,8 +25,8 @@ SystemSpec settle_scene(const SettleParams& p) {
     const int layer = k / per_layer, in_layer = k % per_layer;
     ParticleSpec q;
     auto frac = [](double v) { return v - std::floor(v); };
-    q.x = {(in_layer % per_row + 0.5) * p.spacing + p.jitter * (frac(k * 0.6180339887) - 0.5),
-           (in_layer / per_row + 0.5) * p.spacing + p.jitter * (frac(k * 0.4142135624) - 0.5),
+    q.x = {(in_layer % per_row + 0.5) * p.spacing + p.jitter * (2 * frac(0.7548776662466927 * k) - 1),
+           (in_layer / per_row + 0.5) * p.spacing + p.jitter * (2 * frac(0.5698402909980532 * k) - 1),
            0.5 * p.spacing + layer * p.spacing};
     q.radius = 0.5 * p.diameter;
     s.add_particle(q);
