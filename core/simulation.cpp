@@ -323,7 +323,7 @@ void Simulation::check_overlap(double max_ratio) const {
   int bi = -1, bj = -1;
   for (int i = 0; i < np_; ++i)
     for (int j = i + 1; j < np_; ++j) {
-      Vec3 d = box_.min_image({h.x[i][0] - h.x[j][0], h.x[i][1] - h.x[j][1], h.x[i][2] - h.x[j][2]});
+      Vec3 d = box_.min_image_any({h.x[i][0] - h.x[j][0], h.x[i][1] - h.x[j][1], h.x[i][2] - h.x[j][2]});
       const double delta = h.radius[i] + h.radius[j] - norm(d);
       const double ratio = delta / (2.0 * std::min(h.radius[i], h.radius[j]));
       if (ratio > best) best = ratio, bi = i, bj = j;

@@ -12,7 +12,22 @@ struct Box {
   KOKKOS_INLINE_FUNCTION double length(int a) const { return hi[a] - lo[a]; }
 
   // Shortest vector between two points on periodic axes (the box is at least two cut-offs long there).
+  // Coordinates are wrapped at every neighbour rebuild and move less than skin/2 between rebuilds, so a
+  // difference is within 1.5 box lengths and one conditional shift suffices (no floor() in the pair loop).
   KOKKOS_INLINE_FUNCTION Vec3 min_image(Vec3 d) const {
+    double c[3] = {d.x, d.y, d.z};
+    for (int a = 0; a < 3; ++a) {
+      if (periodic[a]) {
+        const double l = hi[a] - lo[a];
+        if (c[a] > 0.5 * l) c[a] -= l;
+        else if (c[a] < -0.5 * l) c[a] += l;
+      }
+    }
+    return {c[0], c[1], c[2]};
+  }
+
+  // The same for any difference (host-side analyses of arbitrary coordinates).
+  KOKKOS_INLINE_FUNCTION Vec3 min_image_any(Vec3 d) const {
     double c[3] = {d.x, d.y, d.z};
     for (int a = 0; a < 3; ++a) {
       if (periodic[a]) {

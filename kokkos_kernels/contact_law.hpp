@@ -29,16 +29,16 @@ KOKKOS_INLINE_FUNCTION double hertz_constant(const PairCoeffs& c, double r_eff) 
 // delta > 0 overlap, vn = (v_i − v_j)·n with n pointing from j to i (negative while approaching).
 KOKKOS_INLINE_FUNCTION double normal_force(const PairCoeffs& c, double r_eff, double m_eff, double delta,
                                            double vn) {
-  const double sqrt_r = Kokkos::Experimental::sqrt(r_eff);
-  const double sqrt_d = Kokkos::Experimental::sqrt(delta);
-  const double elastic = (2.0 / 3.0) * c.e_eff * sqrt_r * delta * sqrt_d;
+  // √R̄·δ^½ = √(R̄δ): one square root serves the elastic term and both damping laws
+  const double sqrt_rd = Kokkos::Experimental::sqrt(r_eff * delta);
+  const double elastic = (2.0 / 3.0) * c.e_eff * delta * sqrt_rd;  // K δ^1.5
   double damping;
   if (c.damping == static_cast<int>(DampingLaw::Tsuji)) {
     // Eq. 3.3: γn·(m*·(3E/(1−σ²))·√R̄·δ^½)^½·(V·n)
-    damping = c.gamma_n * Kokkos::Experimental::sqrt(m_eff * 3.0 * c.e_eff * sqrt_r * sqrt_d) * vn;
+    damping = c.gamma_n * Kokkos::Experimental::sqrt(m_eff * 3.0 * c.e_eff * sqrt_rd) * vn;
   } else {
     // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
-    damping = c.gamma_n * c.e_eff * sqrt_r * sqrt_d * vn;
+    damping = c.gamma_n * c.e_eff * sqrt_rd * vn;
   }
   const double fn = elastic - damping;
   return fn > 0.0 ? fn : 0.0;
@@ -54,31 +54,46 @@ KOKKOS_INLINE_FUNCTION double hertz_energy(const PairCoeffs& c, double r_eff, do
 // ξs,max when sliding. Returns the force on particle i.
 KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const PairCoeffs& c, double fn, double delta, Vec3 n, Vec3 vt,
                                              double dt, Vec3& xi) {
-  // project the stored displacement onto the tangent plane, keeping its length
-  const double len0 = norm(xi);
-  xi = xi - dot(xi, n) * n;
-  const double len1 = norm(xi);
-  if (len1 > 0.0) xi = (len0 / len1) * xi;
-  xi = xi + dt * vt;
-  const double xi_len = norm(xi);
-  const double xi_max = c.mu_s * c.shear_ratio * delta;  // Eq. 4.4
-  if (xi_len <= 0.0 || xi_max <= 0.0 || fn <= 0.0) return {0.0, 0.0, 0.0};
-  const Vec3 dir = (1.0 / xi_len) * xi;
-  double ratio = xi_len / xi_max;
-  if (ratio >= 1.0) {
-    xi = xi_max * dir;  // sliding: the spring does not stretch beyond ξs,max
-    ratio = 1.0;
+  // rotate the stored displacement onto the tangent plane, keeping its length
+  const double len0_2 = dot(xi, xi);
+  if (len0_2 > 0.0) {
+    const double xn = dot(xi, n);
+    const double len1_2 = len0_2 - xn * xn;
+    xi = xi - xn * n;
+    // scale by (1 − q)^−½, q = ξn²/|ξ|²: the series to q² is exact to round-off for the q < 1e-4 of normal
+    // rotation between steps; a large rotation takes the square root
+    const double q = xn * xn / len0_2;
+    if (q < 1e-4) {
+      xi = (1.0 + q * (0.5 + 0.375 * q)) * xi;
+    } else if (len1_2 > 0.0) {
+      xi = Kokkos::Experimental::sqrt(len0_2 / len1_2) * xi;
+    }
   }
-  const double one_minus = 1.0 - ratio;
+  xi = xi + dt * vt;
+  const double xi_len2 = dot(xi, xi);
+  const double xi_max = c.mu_s * c.shear_ratio * delta;  // Eq. 4.4
+  if (xi_len2 <= 0.0 || xi_max <= 0.0 || fn <= 0.0) return {0.0, 0.0, 0.0};
+  const double len = Kokkos::Experimental::sqrt(xi_len2);
+  if (len >= xi_max) {  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
+    const Vec3 dir = (1.0 / len) * xi;
+    xi = xi_max * dir;
+    return (-c.mu_s * fn) * dir;
+  }
+  const double one_minus = 1.0 - len / xi_max;
   const double magnitude = c.mu_s * fn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus));
-  return -magnitude * dir;
+  return (-magnitude / len) * xi;
 }
 
-// Rolling resistance torque of Eq. 3.5 on a particle of radius r and angular velocity w.
-KOKKOS_INLINE_FUNCTION Vec3 rolling_torque(const PairCoeffs& c, double r, double fn, Vec3 w) {
-  const double wl = norm(w);
-  if (wl <= 0.0) return {0.0, 0.0, 0.0};
-  return (-c.mu_r * r * fn / wl) * w;
+// Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂
+// (unit_or_zero below: zero when the particle does not spin).
+KOKKOS_INLINE_FUNCTION Vec3 rolling_torque(const PairCoeffs& c, double r, double fn, Vec3 w_hat) {
+  return (-c.mu_r * r * fn) * w_hat;
+}
+
+// ω̂ = ω/|ω| (zero for ω = 0).
+KOKKOS_INLINE_FUNCTION Vec3 unit_or_zero(Vec3 w) {
+  const double l2 = dot(w, w);
+  return l2 > 0.0 ? (1.0 / Kokkos::Experimental::sqrt(l2)) * w : Vec3{0.0, 0.0, 0.0};
 }
 
 }  // namespace sievelab

@@ -38,6 +38,7 @@ struct PairForceKernel {
     const Vec3 wi = load(w, i);
     const double ri = radius(i), mi = mass(i);
     const int mat_i = material(i);
+    const Vec3 wi_hat = Rolling ? unit_or_zero(wi) : Vec3{0, 0, 0};
     Vec3 fi{0, 0, 0}, ti{0, 0, 0};
     const int count = nnum(i);
     for (int s = 0; s < count; ++s) {
@@ -47,14 +48,16 @@ struct PairForceKernel {
       const double rsum = ri + rj;
       const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
-        if (Friction) hist(i, s, 0) = hist(i, s, 1) = hist(i, s, 2) = 0.0;  // contact ended
+        // contact ended (or never began): forget its history; write only when there is something to forget
+        if (Friction && (hist(i, s, 0) != 0.0 || hist(i, s, 1) != 0.0 || hist(i, s, 2) != 0.0))
+          hist(i, s, 0) = hist(i, s, 1) = hist(i, s, 2) = 0.0;
         continue;
       }
       const double dist = Kokkos::Experimental::sqrt(dist2);
       const Vec3 n = (1.0 / dist) * d;
       const double delta = rsum - dist;
       const double dmin = 2.0 * (ri < rj ? ri : rj);
-      if (delta / dmin > max_ratio) max_ratio = delta / dmin;
+      if (delta > max_ratio * dmin) max_ratio = delta / dmin;
       const double mj = mass(j);
       const double r_eff = ri * rj / rsum;
       const double m_eff = mi * mj / (mi + mj);
@@ -80,8 +83,8 @@ struct PairForceKernel {
       Vec3 ti_c = ri * tij;
       Vec3 tj_c = rj * tij;
       if (Rolling) {
-        ti_c = ti_c + rolling_torque(c, ri, fn, wi);
-        tj_c = tj_c + rolling_torque(c, rj, fn, wj);
+        ti_c = ti_c + rolling_torque(c, ri, fn, wi_hat);
+        tj_c = tj_c + rolling_torque(c, rj, fn, unit_or_zero(wj));
       }
       fi = fi + fij;
       ti = ti + ti_c;

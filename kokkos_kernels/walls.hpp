@@ -81,20 +81,23 @@ struct WallForceKernel {
   KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int i,
                                          double& max_ratio) const {
     const Vec3 xi = load(x, i);
-    const Vec3 vi = load(v, i);
-    const Vec3 wi = load(w, i);
     const double ri = radius(i);
     Vec3 f{0, 0, 0}, t{0, 0, 0};
+    bool touched = false;
     for (int k = 0; k < nwalls; ++k) {
       const Wall& wall = walls(k);
       if (wall.scene_id >= 0 && wall.scene_id != scene(i)) continue;
       Vec3 n;
       const double delta = wall.overlap(xi, ri, Moving ? time : -1.0, n);
       if (delta <= 0.0) {
-        if (Friction) hist(i, k, 0) = hist(i, k, 1) = hist(i, k, 2) = 0.0;
+        if (Friction && (hist(i, k, 0) != 0.0 || hist(i, k, 1) != 0.0 || hist(i, k, 2) != 0.0))
+          hist(i, k, 0) = hist(i, k, 1) = hist(i, k, 2) = 0.0;
         continue;
       }
-      if (delta / (2.0 * ri) > max_ratio) max_ratio = delta / (2.0 * ri);
+      if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
+      touched = true;
+      const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
+      const Vec3 wi = load(w, i);
       const PairCoeffs c = coeffs(material(i), wall.material);
       const Vec3 vw = Moving ? wall.velocity(time) : Vec3{0, 0, 0};
       const Vec3 vrel = vi - vw - ri * cross(wi, n);
@@ -110,8 +113,9 @@ struct WallForceKernel {
         f = f + ft;
         t = t - ri * cross(n, ft);
       }
-      if (Rolling) t = t + rolling_torque(c, ri, fn, wi);
+      if (Rolling) t = t + rolling_torque(c, ri, fn, unit_or_zero(wi));
     }
+    if (!touched) return;
     force(i, 0) += f.x;
     force(i, 1) += f.y;
     force(i, 2) += f.z;
