@@ -17,6 +17,7 @@ option(SIEVELAB_ENABLE_OPENVDB "Build porosity voxelisation with OpenVDB" OFF)
 option(SIEVELAB_ENABLE_OSMESA "Build offscreen rendering with OSMesa" OFF)
 option(SIEVELAB_ENABLE_MPI "Build MPI sweeps" OFF)
 option(SIEVELAB_WERROR "Treat warnings in project code as errors" OFF)
+option(SIEVELAB_NATIVE "Compile for this machine's CPU (-march=native); never for binaries that travel" OFF)
 
 find_package(Kokkos REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -25,6 +26,9 @@ find_package(CLI11 REQUIRED)
 # Warnings for project code only (never for Kokkos or other libraries' headers).
 add_library(sievelab_warnings INTERFACE)
 target_compile_options(sievelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SIEVELAB_WERROR}>:-Werror>)
+if(SIEVELAB_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 add_subdirectory(kokkos_kernels)
 add_subdirectory(core)

@@ -72,11 +72,9 @@ struct PairForceKernel {
       Vec3 tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
       if (Friction) {
         const Vec3 vt = vrel - vn * n;
-        Vec3 xs{hist(i, s, 0), hist(i, s, 1), hist(i, s, 2)};
+        Vec3 xs = load(hist, i, s);
         const Vec3 ft = tangential_force(c, fn, delta, n, vt, dt, xs);
-        hist(i, s, 0) = xs.x;
-        hist(i, s, 1) = xs.y;
-        hist(i, s, 2) = xs.z;
+        store(hist, i, s, xs);
         fij = fij + ft;
         tij = -1.0 * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
       }
@@ -88,19 +86,11 @@ struct PairForceKernel {
       }
       fi = fi + fij;
       ti = ti + ti_c;
-      fa(j, 0) -= fij.x;
-      fa(j, 1) -= fij.y;
-      fa(j, 2) -= fij.z;
-      ta(j, 0) += tj_c.x;
-      ta(j, 1) += tj_c.y;
-      ta(j, 2) += tj_c.z;
+      add_to(fa, j, -1.0 * fij);
+      add_to(ta, j, tj_c);
     }
-    fa(i, 0) += fi.x;
-    fa(i, 1) += fi.y;
-    fa(i, 2) += fi.z;
-    ta(i, 0) += ti.x;
-    ta(i, 1) += ti.y;
-    ta(i, 2) += ti.z;
+    add_to(fa, i, fi);
+    add_to(ta, i, ti);
   }
 };
 

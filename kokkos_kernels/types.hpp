@@ -40,4 +40,22 @@ KOKKOS_INLINE_FUNCTION void store(const V& v, int i, Vec3 a) {
   v(i, 2) = a.z;
 }
 
+template <class V>
+KOKKOS_INLINE_FUNCTION void add_to(const V& v, int i, Vec3 a) {
+  v(i, 0) += a.x;
+  v(i, 1) += a.y;
+  v(i, 2) += a.z;
+}
+// Rows of a (particle, slot, 3) history view.
+template <class H>
+KOKKOS_INLINE_FUNCTION Vec3 load(const H& h, int i, int s) {
+  return {h(i, s, 0), h(i, s, 1), h(i, s, 2)};
+}
+template <class H>
+KOKKOS_INLINE_FUNCTION void store(const H& h, int i, int s, Vec3 a) {
+  h(i, s, 0) = a.x;
+  h(i, s, 1) = a.y;
+  h(i, s, 2) = a.z;
+}
+
 }  // namespace sievelab

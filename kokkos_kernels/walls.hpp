@@ -105,23 +105,17 @@ struct WallForceKernel {
       const double fn = normal_force(c, ri, mass(i), delta, vn);
       f = f + fn * n;
       if (Friction) {
-        Vec3 xs{hist(i, k, 0), hist(i, k, 1), hist(i, k, 2)};
+        Vec3 xs = load(hist, i, k);
         const Vec3 ft = tangential_force(c, fn, delta, n, vrel - vn * n, dt, xs);
-        hist(i, k, 0) = xs.x;
-        hist(i, k, 1) = xs.y;
-        hist(i, k, 2) = xs.z;
+        store(hist, i, k, xs);
         f = f + ft;
         t = t - ri * cross(n, ft);
       }
       if (Rolling) t = t + rolling_torque(c, ri, fn, unit_or_zero(wi));
     }
     if (!touched) return;
-    force(i, 0) += f.x;
-    force(i, 1) += f.y;
-    force(i, 2) += f.z;
-    torque(i, 0) += t.x;
-    torque(i, 1) += t.y;
-    torque(i, 2) += t.z;
+    add_to(force, i, f);
+    add_to(torque, i, t);
   }
 };
 
