@@ -124,6 +124,7 @@ void Simulation::upload(const SystemSpec& spec) {
   s_.mass = ScalarView("mass", np_);
   s_.inv_mass = ScalarView("inv_mass", np_);
   s_.inv_inertia = ScalarView("inv_inertia", np_);
+  s_.w_inv_norm = ScalarView("w_inv_norm", np_);
   s_.material = IntView("material", np_);
   s_.class_id = IntView("class_id", np_);
   s_.scene_id = IntView("scene_id", np_);
@@ -136,6 +137,7 @@ void Simulation::upload(const SystemSpec& spec) {
   auto hm = Kokkos::create_mirror_view(s_.mass);
   auto him = Kokkos::create_mirror_view(s_.inv_mass);
   auto hii = Kokkos::create_mirror_view(s_.inv_inertia);
+  auto hwn = Kokkos::create_mirror_view(s_.w_inv_norm);
   auto hmat = Kokkos::create_mirror_view(s_.material);
   auto hc = Kokkos::create_mirror_view(s_.class_id);
   auto hs = Kokkos::create_mirror_view(s_.scene_id);
@@ -147,6 +149,8 @@ void Simulation::upload(const SystemSpec& spec) {
       hv(i, a) = p.v[a];
       hw(i, a) = p.w[a];
     }
+    const double wl = std::sqrt(p.w[0] * p.w[0] + p.w[1] * p.w[1] + p.w[2] * p.w[2]);
+    hwn(i) = wl > 0 ? 1.0 / wl : 0.0;
     const double m = spec.materials.material(p.material).density * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;
     hr(i) = p.radius;
     hm(i) = m;
@@ -164,6 +168,7 @@ void Simulation::upload(const SystemSpec& spec) {
   Kokkos::deep_copy(s_.mass, hm);
   Kokkos::deep_copy(s_.inv_mass, him);
   Kokkos::deep_copy(s_.inv_inertia, hii);
+  Kokkos::deep_copy(s_.w_inv_norm, hwn);
   Kokkos::deep_copy(s_.material, hmat);
   Kokkos::deep_copy(s_.class_id, hc);
   Kokkos::deep_copy(s_.scene_id, hs);
@@ -208,6 +213,7 @@ void Simulation::rebuild_neighbors() {
   s_.mass = permuted(s_.mass, perm);
   s_.inv_mass = permuted(s_.inv_mass, perm);
   s_.inv_inertia = permuted(s_.inv_inertia, perm);
+  s_.w_inv_norm = permuted(s_.w_inv_norm, perm);
   s_.material = permuted(s_.material, perm);
   s_.class_id = permuted(s_.class_id, perm);
   s_.scene_id = permuted(s_.scene_id, perm);
@@ -257,6 +263,7 @@ void Simulation::compute_forces() {
   pk.x = s_.x;
   pk.v = s_.v;
   pk.w = s_.w;
+  pk.w_inv_norm = s_.w_inv_norm;
   pk.radius = s_.radius;
   pk.mass = s_.mass;
   pk.material = s_.material;
@@ -276,6 +283,7 @@ void Simulation::compute_forces() {
     wk.x = s_.x;
     wk.v = s_.v;
     wk.w = s_.w;
+    wk.w_inv_norm = s_.w_inv_norm;
     wk.force = s_.force;
     wk.torque = s_.torque;
     wk.radius = s_.radius;
@@ -300,7 +308,8 @@ void Simulation::step(long n) {
   ip.lock_rotation = opt_.lock_rotation ? 1 : 0;
   const double half_skin2 = 0.25 * skin_ * skin_;
   for (long k = 0; k < n; ++k) {
-    KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia, ip};
+    KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia,
+                       s_.w_inv_norm, ip};
     StepMonitor mon;
     Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
     if (mon.nonfinite > 0) report_nonfinite();
@@ -495,7 +504,7 @@ void Simulation::set_velocity(int tag, std::array<double, 3> vel) {
 
 std::size_t Simulation::bytes_per_particle() const {
   // state (6 vectors, 4 scalars, 4 ints), wall history, neighbour list and pair history
-  const std::size_t state = 6 * 3 * sizeof(double) + 4 * sizeof(double) + 4 * sizeof(int);
+  const std::size_t state = 6 * 3 * sizeof(double) + 5 * sizeof(double) + 4 * sizeof(int);
   const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double);
   const std::size_t list = static_cast<std::size_t>(list_.capacity) * (sizeof(int) + 3 * sizeof(double)) + sizeof(int);
   using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;

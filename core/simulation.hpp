@@ -24,6 +24,7 @@ struct SimOptions {
 struct ParticleState {
   VecView x, v, w, force, torque, x_build;
   ScalarView radius, mass, inv_mass, inv_inertia;
+  ScalarView w_inv_norm;  // 1/|ω| (0 for ω = 0), kept by the kick-drift kernel for ω̂ in Eq. 3.5
   IntView material, class_id, scene_id, tag;
   HistoryView wall_hist;  // (particle, wall)
 };

@@ -74,14 +74,15 @@ KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const PairCoeffs& c, double fn, dou
   const double xi_max = c.mu_s * c.shear_ratio * delta;  // Eq. 4.4
   if (xi_len2 <= 0.0 || xi_max <= 0.0 || fn <= 0.0) return {0.0, 0.0, 0.0};
   const double len = Kokkos::Experimental::sqrt(xi_len2);
+  const double inv = 1.0 / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
   if (len >= xi_max) {  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
-    const Vec3 dir = (1.0 / len) * xi;
+    const Vec3 dir = (xi_max * inv) * xi;
     xi = xi_max * dir;
     return (-c.mu_s * fn) * dir;
   }
-  const double one_minus = 1.0 - len / xi_max;
+  const double one_minus = 1.0 - xi_len2 * inv;
   const double magnitude = c.mu_s * fn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus));
-  return (-magnitude / len) * xi;
+  return (-magnitude * xi_max * inv) * xi;
 }
 
 // Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂

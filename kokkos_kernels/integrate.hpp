@@ -29,7 +29,7 @@ struct IntegrateParams {
 // Half kick with the last forces, drift, then zero the force and torque arrays for the next accumulation.
 struct KickDriftKernel {
   VecView x, v, w, force, torque, x_build;
-  ScalarView inv_mass, inv_inertia;
+  ScalarView inv_mass, inv_inertia, w_inv_norm;
   IntegrateParams p;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, StepMonitor& mon) const {
@@ -48,6 +48,8 @@ struct KickDriftKernel {
       force(i, a) = 0.0;  // used: the force kernels accumulate this step's forces from zero
       torque(i, a) = 0.0;
     }
+    const double w2 = w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2);
+    w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
     if (bad) mon.nonfinite += 1;
   }

@@ -18,6 +18,7 @@ using ScatterVec = Kokkos::Experimental::ScatterView<double* [3], VecView::array
 struct PairForceKernel {
   using value_type = double;  // the reduced largest overlap ratio
   VecView x, v, w;
+  ScalarView w_inv_norm;
   ScalarView radius, mass;
   IntView material;
   View<int**> neigh;
@@ -38,7 +39,7 @@ struct PairForceKernel {
     const Vec3 wi = load(w, i);
     const double ri = radius(i), mi = mass(i);
     const int mat_i = material(i);
-    const Vec3 wi_hat = Rolling ? unit_or_zero(wi) : Vec3{0, 0, 0};
+    const Vec3 wi_hat = w_inv_norm(i) * wi;
     Vec3 fi{0, 0, 0}, ti{0, 0, 0};
     const int count = nnum(i);
     for (int s = 0; s < count; ++s) {
@@ -59,8 +60,9 @@ struct PairForceKernel {
       const double dmin = 2.0 * (ri < rj ? ri : rj);
       if (delta > max_ratio * dmin) max_ratio = delta / dmin;
       const double mj = mass(j);
-      const double r_eff = ri * rj / rsum;
-      const double m_eff = mi * mj / (mi + mj);
+      const double inv = 1.0 / (rsum * (mi + mj));  // one division for both reduced quantities
+      const double r_eff = ri * rj * (mi + mj) * inv;
+      const double m_eff = mi * mj * rsum * inv;
       const PairCoeffs c = coeffs(mat_i, material(j));
       const Vec3 vj = load(v, j);
       const Vec3 wj = load(w, j);
@@ -82,7 +84,7 @@ struct PairForceKernel {
       Vec3 tj_c = rj * tij;
       if (Rolling) {
         ti_c = ti_c + rolling_torque(c, ri, fn, wi_hat);
-        tj_c = tj_c + rolling_torque(c, rj, fn, unit_or_zero(wj));
+        tj_c = tj_c + rolling_torque(c, rj, fn, w_inv_norm(j) * wj);
       }
       fi = fi + fij;
       ti = ti + ti_c;

@@ -69,6 +69,7 @@ struct TagWall {};
 struct WallForceKernel {
   using value_type = double;  // the reduced largest overlap ratio
   VecView x, v, w, force, torque;
+  ScalarView w_inv_norm;
   ScalarView radius, mass;
   IntView material, scene;
   View<Wall*> walls;
@@ -111,7 +112,7 @@ struct WallForceKernel {
         f = f + ft;
         t = t - ri * cross(n, ft);
       }
-      if (Rolling) t = t + rolling_torque(c, ri, fn, unit_or_zero(wi));
+      if (Rolling) t = t + rolling_torque(c, ri, fn, w_inv_norm(i) * wi);
     }
     if (!touched) return;
     add_to(force, i, f);
