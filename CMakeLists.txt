@@ -26,9 +26,6 @@ find_package(CLI11 REQUIRED)
 # Warnings for project code only (never for Kokkos or other libraries' headers).
 add_library(sievelab_warnings INTERFACE)
 target_compile_options(sievelab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SIEVELAB_WERROR}>:-Werror>)
-if(SIEVELAB_NATIVE)
-  add_compile_options(-march=native)
-endif()
 
 add_subdirectory(kokkos_kernels)
 add_subdirectory(core)

@@ -2,3 +2,10 @@
 add_executable(bench_settle settle/bench_settle.cpp)
 target_include_directories(bench_settle PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_settle PRIVATE sievelab_core nlohmann_json::nlohmann_json sievelab_warnings)
+
+if(TARGET sievelab_ml)
+  add_subdirectory(ml)
+endif()
+if(TARGET sievelab_superellipse)
+  add_subdirectory(superellipse)
+endif()

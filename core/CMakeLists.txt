@@ -9,3 +9,7 @@ add_library(sievelab_core STATIC
 )
 target_include_directories(sievelab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_core PUBLIC sievelab_kernels PRIVATE sievelab_warnings)
+
+if(SIEVELAB_ENABLE_SUPERELLIPSE)
+  add_subdirectory(superellipse)
+endif()

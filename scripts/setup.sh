@@ -37,11 +37,11 @@ SUDO=""
 # ---------------------------------------------------------------- 1. Debian packages
 # What each one is for is listed in README.md ("Libraries").
 PACKAGES=(
-  build-essential cmake dpkg-dev ca-certificates xz-utils
+  build-essential cmake dpkg-dev ca-certificates xz-utils pkg-config
   libgtest-dev libgmock-dev
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
   libhdf5-dev libeigen3-dev libfftw3-dev
-  libsvm-dev libsvm-tools liblbfgspp-dev
+  libsvm-dev libsvm-tools liblbfgspp-dev libboost-dev
   libpng-dev libosmesa6-dev libopenvdb-dev ffmpeg gnuplot-nox
   python3 python3-numpy python3-sklearn
 )
@@ -116,7 +116,11 @@ case "$BACKEND" in
     CUDA_HOME=${CUDA_HOME:-/usr/local/cuda}
     [ -x "$CUDA_HOME/bin/nvcc" ] || { echo "setup.sh: --backend cuda needs nvcc at $CUDA_HOME/bin/nvcc" >&2; exit 1; }
     export PATH="$CUDA_HOME/bin:$PATH"
-    KOPTS+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ARCH_HOPPER90=ON
+    # CUDA_CONSTEXPR (--expt-relaxed-constexpr, passed on to dependents) lets kernels call
+    # constexpr host functions such as std::max and std::numeric_limits<T>::max().
+    # HOPPER90 and CUDA 13 support come from scripts/kokkos-patches/.
+    KOPTS+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ENABLE_CUDA_CONSTEXPR=ON
+            -DKokkos_ARCH_HOPPER90=ON
             -DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper" -DCUDAToolkit_ROOT="$CUDA_HOME") ;;
 esac
 KOPT_HASH=$(printf '%s\n' "${KOPTS[@]}" "$PATCH_HASH" | sha1sum | cut -c1-12)
@@ -135,6 +139,9 @@ fi
 [ $DO_BUILD -eq 1 ] || { log "Kokkos ($BACKEND) is in $KPREFIX"; exit 0; }
 case "$BACKEND" in serial) BDIR="$ROOT/build" ;; *) BDIR="$ROOT/build-$BACKEND" ;; esac
 POPTS=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DKokkos_ROOT="$KPREFIX" -DSIEVELAB_BACKEND="$BACKEND")
+# CPU builds run where they are built: use the whole instruction set (FMA, AVX2). CUDA binaries travel to
+# the GPU machine, whose CPU may differ, so they stay generic.
+[ "$BACKEND" = cuda ] || POPTS+=(-DSIEVELAB_NATIVE=ON)
 [ "$BACKEND" = cuda ] && POPTS+=(-DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper")
 log "building sievelab ($BACKEND, $BUILD_TYPE) in $BDIR"
 cmake -S "$ROOT" -B "$BDIR" "${POPTS[@]}" >/dev/null

@@ -19,3 +19,10 @@ add_executable(sievelab_dem_tests
 target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS dem)
+
+if(TARGET sievelab_ml)
+  add_subdirectory(ml)
+endif()
+if(TARGET sievelab_superellipse)
+  add_subdirectory(superellipse)
+endif()

@@ -9,9 +9,12 @@
 // global minimum of s: the penetration depth d_n = |P_i - P_j| of the thesis when the particles overlap
 // (the smallest of the CN solutions), and minus the gap when they are apart.
 //
-// Method: around a warm start (previous normal) a local bracket is refined by safeguarded Newton; without one, or
-// when no local bracket is found, s is sampled at `samples` angles, every sampled local minimum is bracketed and refined by Newton with
-// bisection fallback, and the lowest wins. A failed solve is reported in `status`, never as a number.
+// Method: cold, s is sampled at `samples` angles, every sampled local minimum is bracketed and refined by Newton on
+// s' with bisection safeguards (golden section on s where s' does not change sign), and the lowest wins. Warm, a
+// local bracket around the previous normal is refined the same way, falling back to the cold search when none is
+// found; it follows the local CN solution, which can differ from the global one when two minima compete (2 of
+// 4000 pairs in bench/results/superellipse_speed_accuracy.json). A failed solve is reported in `status`, never as
+// a number.
 #include <Kokkos_Macros.hpp>
 #include <Kokkos_MathematicalFunctions.hpp>
 
@@ -44,9 +47,9 @@ struct ContactGeometry {
 };
 
 struct CommonNormalOptions {
-  int samples = 32;              // angles sampled by the cold (bracketing) search
-  int max_iterations = 80;       // per bracket refinement
-  int warm_newton_steps = 4;     // local brackets tried around a warm start before the cold search
+  int samples = 32;                // angles sampled by the cold (bracketing) search
+  int max_iterations = 80;         // per bracket refinement
+  int warm_newton_steps = 4;       // local brackets tried around a warm start before the cold search
   double angle_tolerance = 1e-12;  // on the normal angle (rad)
 };
 
@@ -63,16 +66,21 @@ struct PreparedPair {
 };
 
 struct OverlapSample {
-  double s;   // overlap along n
-  double ds;  // d s / d beta
-  Vec2 pi, pj;          // world-frame surface points P_i, P_j
+  double s;               // overlap along n
+  double ds;              // d s / d beta
+  Vec2 pi, pj;            // world-frame surface points P_i, P_j
   Vec2 body_pi, body_pj;  // the same in each body frame (for the curvature)
 };
 
 KOKKOS_INLINE_FUNCTION PreparedPair prepare(const Body& i, const Body& j) {
-  return {i.shape, j.shape, i.position, j.position,
-          Kokkos::Experimental::cos(i.angle), Kokkos::Experimental::sin(i.angle),
-          Kokkos::Experimental::cos(j.angle), Kokkos::Experimental::sin(j.angle),
+  return {i.shape,
+          j.shape,
+          i.position,
+          j.position,
+          Kokkos::Experimental::cos(i.angle),
+          Kokkos::Experimental::sin(i.angle),
+          Kokkos::Experimental::cos(j.angle),
+          Kokkos::Experimental::sin(j.angle),
           i.shape.a + i.shape.b + j.shape.a + j.shape.b};
 }
 
@@ -123,8 +131,9 @@ KOKKOS_INLINE_FUNCTION ContactGeometry failed(ContactStatus status, int evaluati
 // before (slow convergence at a root of high multiplicity, e.g. tip on tip with eta near 1). A tiny Newton step can
 // come from a huge s'' (flat sides, eta > 2) far from the root, so it ends the search only if s' changes sign
 // across it.
-KOKKOS_INLINE_FUNCTION bool refine_in_bracket(const PreparedPair& p, double lo, double hi, const CommonNormalOptions& opt,
-                                              double& beta, OverlapSample& o, int& evaluations) {
+KOKKOS_INLINE_FUNCTION bool refine_in_bracket(const PreparedPair& p, double lo, double hi,
+                                              const CommonNormalOptions& opt, double& beta, OverlapSample& o,
+                                              int& evaluations) {
   double dx_old = hi - lo, dx = dx_old;
   double x = 0.5 * (lo + hi);
   o = overlap_along(p, x);
@@ -143,7 +152,10 @@ KOKKOS_INLINE_FUNCTION bool refine_in_bracket(const PreparedPair& p, double lo, 
       ++evaluations;
       continue;
     }
-    if (o.ds < 0.0) lo = x; else hi = x;
+    if (o.ds < 0.0)
+      lo = x;
+    else
+      hi = x;
     const bool newton_ok = finite(d2) && d2 > 0.0 && ((x - hi) * d2 - o.ds) * ((x - lo) * d2 - o.ds) < 0.0 &&
                            Kokkos::Experimental::fabs(2.0 * o.ds) <= Kokkos::Experimental::fabs(dx_old * d2);
     dx_old = dx;
@@ -204,17 +216,26 @@ KOKKOS_INLINE_FUNCTION bool refine_near(const PreparedPair& p, double beta0, con
 // Golden-section search for a minimum of s in [lo, hi] (derivative-free bracketing fallback, used when s' does not
 // change sign across a sampled bracket). It stops at width 1e-8, where s is flat to rounding; a final Newton polish
 // in a signed sub-bracket restores full accuracy when one exists.
-KOKKOS_INLINE_FUNCTION bool golden_in_bracket(const PreparedPair& p, double lo, double hi, const CommonNormalOptions& opt,
-                                              double& beta, OverlapSample& o, int& evaluations) {
+KOKKOS_INLINE_FUNCTION bool golden_in_bracket(const PreparedPair& p, double lo, double hi,
+                                              const CommonNormalOptions& opt, double& beta, OverlapSample& o,
+                                              int& evaluations) {
   const double g = 0.38196601125010515;  // (3 - sqrt 5) / 2
   double x1 = lo + g * (hi - lo), x2 = hi - g * (hi - lo);
   double f1 = overlap_along(p, x1).s, f2 = overlap_along(p, x2).s;
   evaluations += 2;
   for (int it = 0; it < 4 * opt.max_iterations && hi - lo > 1e-8; ++it) {
     if (f1 < f2) {
-      hi = x2; x2 = x1; f2 = f1; x1 = lo + g * (hi - lo); f1 = overlap_along(p, x1).s;
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = lo + g * (hi - lo);
+      f1 = overlap_along(p, x1).s;
     } else {
-      lo = x1; x1 = x2; f1 = f2; x2 = hi - g * (hi - lo); f2 = overlap_along(p, x2).s;
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = hi - g * (hi - lo);
+      f2 = overlap_along(p, x2).s;
     }
     ++evaluations;
     if (!finite(f1) || !finite(f2)) return false;
@@ -230,8 +251,9 @@ KOKKOS_INLINE_FUNCTION bool golden_in_bracket(const PreparedPair& p, double lo, 
 }
 
 // A minimum of s inside [lo, hi], whose interior sample is not above the ends.
-KOKKOS_INLINE_FUNCTION bool minimum_in_bracket(const PreparedPair& p, double lo, double hi, const CommonNormalOptions& opt,
-                                               double& beta, OverlapSample& o, int& evaluations) {
+KOKKOS_INLINE_FUNCTION bool minimum_in_bracket(const PreparedPair& p, double lo, double hi,
+                                               const CommonNormalOptions& opt, double& beta, OverlapSample& o,
+                                               int& evaluations) {
   const double dlo = overlap_along(p, lo).ds, dhi = overlap_along(p, hi).ds;
   evaluations += 2;
   if (dlo < 0.0 && dhi > 0.0) return refine_in_bracket(p, lo, hi, opt, beta, o, evaluations);

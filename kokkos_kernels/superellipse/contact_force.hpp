@@ -35,10 +35,10 @@ struct PairMaterial {
 };
 
 struct ContactForce2D {
-  Vec2 force_i;            // total force on i (on j: -force_i)
-  double torque_i;         // z torque on i: r_i x F + rolling friction
-  double torque_j;         // z torque on j: r_j x (-F) + rolling friction
-  double elastic_normal;   // |F_cn|, for coordination numbers and stress
+  Vec2 force_i;           // total force on i (on j: -force_i)
+  double torque_i;        // z torque on i: r_i x F + rolling friction
+  double torque_j;        // z torque on j: r_j x (-F) + rolling friction
+  double elastic_normal;  // |F_cn|, for coordination numbers and stress
 };
 
 // Eq. 7.8 / Table 7-2 note: composite modulus E_c = ((1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j)^-1.
@@ -62,7 +62,7 @@ KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, co
   const Vec2 t{-n.y, n.x};
   const double Ec = composite_modulus(m);
   const double Ri = circumscribed_radius(i.shape), Rj = circumscribed_radius(j.shape);
-  const double Rm = Ri * Rj / (Ri + Rj);                 // 1/R_m = 1/R_i + 1/R_j
+  const double Rm = Ri * Rj / (Ri + Rj);  // 1/R_m = 1/R_i + 1/R_j
   const double mij = i.mass * j.mass / (i.mass + j.mass);
   const Vec2 ri = g.point - i.position, rj = g.point - j.position;
   const Vec2 vij = (i.velocity + spin(i.omega, ri)) - (j.velocity + spin(j.omega, rj));
@@ -86,10 +86,12 @@ KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, co
     const double ratio = Kokkos::Experimental::fabs(xi) / xi_max;
     const double one_minus = 1.0 - ratio;
     // Tangential elastic force F_ct = -mu |F_cn| [1 - (1 - min(xi, xi_max)/xi_max)^(3/2)] t_hat, t_hat = sign(xi) t.
-    const double fct = -m.mu * fcn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus)) * (xi < 0.0 ? -1.0 : 1.0);
+    const double fct =
+        -m.mu * fcn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus)) * (xi < 0.0 ? -1.0 : 1.0);
     // Tangential damping F_dt = -gamma_t (6 mu m_ij |F_cn| sqrt(1 - min(xi, xi_max)/xi_max) / xi_max)^(1/2) (v_ij.t) t.
     const double fdt =
-        -m.gamma_t * Kokkos::Experimental::sqrt(6.0 * m.mu * mij * fcn * Kokkos::Experimental::sqrt(one_minus) / xi_max) * vt;
+        -m.gamma_t *
+        Kokkos::Experimental::sqrt(6.0 * m.mu * mij * fcn * Kokkos::Experimental::sqrt(one_minus) / xi_max) * vt;
     ft = fct + fdt;
   } else {
     xi = 0.0;  // frictionless

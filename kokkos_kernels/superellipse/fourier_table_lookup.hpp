@@ -15,9 +15,9 @@ namespace sievelab::superellipse {
 constexpr int kTableComponents = 7;
 
 struct FourierTableView {
-  int n;                 // nodes per angle (360 for 1-degree steps); row index theta, column index phi
-  const double* nodes;   // n * n * kTableComponents values
-  double length_scale;   // multiplies h_max: (particle size) / (size the table was built for)
+  int n;                // nodes per angle (360 for 1-degree steps); row index theta, column index phi
+  const double* nodes;  // n * n * kTableComponents values
+  double length_scale;  // multiplies h_max: (particle size) / (size the table was built for)
 };
 
 // Cell of (theta, phi) in radians (any range): lower node indices and the fractions of Eq. 7.14.
@@ -48,7 +48,8 @@ KOKKOS_INLINE_FUNCTION double interpolate_table(const double* X, int n, double t
   return bilinear(X, n, 1, table_cell(n, theta, phi));
 }
 
-KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierTableView& tv, double theta, double phi) {
+KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierTableView& tv, double theta,
+                                                                  double phi) {
   const TableCell c = table_cell(tv.n, theta, phi);
   const int m = kTableComponents;
   OverlapParameters r;

@@ -22,7 +22,7 @@ struct OverlapParameters {
 };
 
 KOKKOS_INLINE_FUNCTION OverlapParameters exact_overlap_parameters(const Shape& si, const Shape& sj, double theta,
-                                                                   double phi) {
+                                                                  double phi) {
   OverlapParameters r{ContactStatus::converged, 0.0, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
   const OnsetResult onset = onset_contact(si, sj, theta, phi);
   if (!onset.ok()) {

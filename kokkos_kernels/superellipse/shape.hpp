@@ -64,18 +64,21 @@ KOKKOS_INLINE_FUNCTION Vec2 surface_point_from_normal(const Shape& s, Vec2 n) {
 }
 
 // Support function h(n) = max over the shape of p.n, reached at the surface point of normal n.
-KOKKOS_INLINE_FUNCTION double support_function(const Shape& s, Vec2 n) { return dot(n, surface_point_from_normal(s, n)); }
+KOKKOS_INLINE_FUNCTION double support_function(const Shape& s, Vec2 n) {
+  return dot(n, surface_point_from_normal(s, n));
+}
 
-// Radius of curvature at a surface point p (body frame), from Eq. 7.1:
-// rho = |grad f|^3 / (f_xx f_y^2 + f_yy f_x^2) = a^2 b^2 (X^(2eta-2)/a^2 + Y^(2eta-2)/b^2)^(3/2) / ((eta-1) (X Y)^(eta-2)),
-// X = |x/a|, Y = |y/b|. It is 0 at the tips of a shape with eta < 2 and infinite at the flat sides when eta > 2.
+// Radius of curvature at a surface point p (body frame), from Eq. 7.1: rho = |grad f|^3 / (f_xx f_y^2 + f_yy f_x^2)
+//   = a^2 b^2 (X^(2eta-2)/a^2 + Y^(2eta-2)/b^2)^(3/2) / ((eta-1) (X Y)^(eta-2)),  X = |x/a|, Y = |y/b|.
+// It is 0 at the tips of a shape with eta < 2 and infinite at the flat sides when eta > 2.
 KOKKOS_INLINE_FUNCTION double radius_of_curvature(const Shape& s, Vec2 p) {
   const double X = Kokkos::Experimental::fabs(p.x / s.a);
   const double Y = Kokkos::Experimental::fabs(p.y / s.b);
   const double gx = Kokkos::Experimental::pow(X, s.eta - 1.0) / s.a;
   const double gy = Kokkos::Experimental::pow(Y, s.eta - 1.0) / s.b;
   const double g2 = gx * gx + gy * gy;
-  return g2 * Kokkos::Experimental::sqrt(g2) / ((s.eta - 1.0) * Kokkos::Experimental::pow(X * Y, s.eta - 2.0) / (s.a * s.a * s.b * s.b) );
+  return g2 * Kokkos::Experimental::sqrt(g2) /
+         ((s.eta - 1.0) * Kokkos::Experimental::pow(X * Y, s.eta - 2.0) / (s.a * s.a * s.b * s.b));
 }
 
 // Eq. 7.1 in polar form: distance from the centre to the surface along the body direction angle t.

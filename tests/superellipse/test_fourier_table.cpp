@@ -1,0 +1,188 @@
+// Fourier-table model (thesis 7.2.3, Eq. 7.11-7.14) against closed-form spectra and the exact solver.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/superellipse/fourier_table.hpp"
+#include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
+#include "kokkos_kernels/superellipse/overlap_parameters.hpp"
+
+namespace se = sievelab::superellipse;
+
+namespace {
+constexpr double deg = M_PI / 180.0;
+}
+
+// X_jk = 3 + 2 cos(2 pi 2j/n) + 0.5 sin(2 pi (3j + 5k)/n) has, by Eq. 7.11, |x_00| = 3 n^2, |x_{+-2,0}| = n^2 and
+// |x_{+-(3,5)}| = n^2/4 (all others zero). With x_max = n^2: lambda = 0.3 keeps 3 terms, lambda = 0.2 keeps 5, and
+// the kept series reproduces the grid to rounding.
+TEST(FourierSeries, KeptTermsOfAKnownSpectrum) {
+  const int n = 36;
+  std::vector<double> grid(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k)
+      grid[j * n + k] = 3.0 + 2.0 * std::cos(2 * M_PI * 2 * j / n) + 0.5 * std::sin(2 * M_PI * (3.0 * j + 5.0 * k) / n);
+  const se::FourierSeries a = se::truncated_dft(grid, n, 0.3);
+  EXPECT_NEAR(a.x_max, n * n, 1e-9);
+  EXPECT_EQ(a.full_spectrum_terms(), 3);
+  const se::FourierSeries b = se::truncated_dft(grid, n, 0.2);
+  EXPECT_EQ(b.full_spectrum_terms(), 5);
+  const std::vector<double> back = se::inverse_series(b);
+  for (int i = 0; i < n * n; ++i) EXPECT_NEAR(back[i], grid[i], 1e-12);
+  const std::vector<double> part = se::inverse_series(a);  // the sine term is dropped
+  EXPECT_NEAR(part[1 * n + 2], 3.0 + 2.0 * std::cos(2 * M_PI * 2 / n), 1e-12);
+}
+
+TEST(FourierSeries, RejectsBadLambdaAndGrid) {
+  std::vector<double> grid(16, 1.0);
+  EXPECT_THROW(se::truncated_dft(grid, 4, 0.0), std::invalid_argument);
+  EXPECT_THROW(se::truncated_dft(grid, 4, 1.0), std::invalid_argument);
+  EXPECT_THROW(se::truncated_dft(grid, 5, 0.1), std::invalid_argument);
+}
+
+// Eq. 7.14: bilinear interpolation is exact for a function bilinear in the cell, and wraps at 360 degrees.
+TEST(FourierTableLookup, BilinearInterpolationIsExactForBilinearData) {
+  const int n = 8;
+  std::vector<double> X(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k) X[j * n + k] = 1.0 + 2.0 * j + 3.0 * k + 0.5 * j * k;
+  const double step = 2 * M_PI / n;
+  EXPECT_NEAR(se::interpolate_table(X.data(), n, 2.25 * step, 3.5 * step), 1 + 4.5 + 10.5 + 0.5 * 2.25 * 3.5, 1e-12);
+  // Between the last node and the first (wrap-around): halfway between X[7][0] and X[0][0].
+  EXPECT_NEAR(se::interpolate_table(X.data(), n, 7.5 * step, 0.0), 0.5 * (X[7 * n] + X[0]), 1e-12);
+  EXPECT_NEAR(se::interpolate_table(X.data(), n, -0.5 * step, 2 * M_PI), 0.5 * (X[7 * n] + X[0]), 1e-12);
+}
+
+// The database fills three quarters by half-turn symmetry: every node must equal a direct exact solve (to the
+// solver's 1e-12 tolerance), also for two different shapes.
+TEST(OverlapDatabase, SymmetryFilledNodesEqualDirectSolves) {
+  const se::ShapePair pair{se::make_shape(2.5, 2.0), se::make_shape(1.5, 1.5, 0.7)};
+  const int n = 12;
+  const se::OverlapGrids db = se::build_overlap_database(pair, n);
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k) {
+      const se::OverlapParameters p = se::exact_overlap_parameters(pair.i, pair.j, j * 2 * M_PI / n, k * 2 * M_PI / n);
+      ASSERT_TRUE(p.ok());
+      EXPECT_NEAR(db.h_max[j * n + k], p.h_max, 1e-11);
+      EXPECT_NEAR(db.n0x[j * n + k], p.n0.x, 1e-9);
+      EXPECT_NEAR(db.n1y[j * n + k], p.n1.y, 1e-9);
+    }
+  EXPECT_THROW(se::build_overlap_database(pair, 7), std::invalid_argument);
+}
+
+// Figures 7-6 and 7-8 for the shape of Figure 7-6a (eta = 1.5, alpha = 2.5) at lambda = 0.02: the thesis reports
+// about 40 kept terms for h_max, mean h_max error below 0.006 D and mean n1 error below 2 degrees against the
+// database (the exact solver, itself checked against the independent reference in test_common_normal.cpp).
+class ThesisShapeTable : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const se::Shape s = se::make_shape(1.5, 2.5);
+    pair_ = new se::ShapePair{s, s};
+    db_ = new se::OverlapGrids(se::build_overlap_database(*pair_, 360));
+    model_ = new se::FourierTableModel(se::make_fourier_table(*pair_, *db_, 0.02));
+    grids_ = new se::FourierTableGrids(se::evaluate_fourier_table(*model_));
+  }
+  static void TearDownTestSuite() {
+    delete grids_;
+    delete model_;
+    delete db_;
+    delete pair_;
+  }
+  static se::ShapePair* pair_;
+  static se::OverlapGrids* db_;
+  static se::FourierTableModel* model_;
+  static se::FourierTableGrids* grids_;
+};
+se::ShapePair* ThesisShapeTable::pair_ = nullptr;
+se::OverlapGrids* ThesisShapeTable::db_ = nullptr;
+se::FourierTableModel* ThesisShapeTable::model_ = nullptr;
+se::FourierTableGrids* ThesisShapeTable::grids_ = nullptr;
+
+TEST_F(ThesisShapeTable, KeptTermsAndNodeErrorsMatchFigures7_6And7_8) {
+  // "about 40": the thesis reads it off a chart; +-10 terms.
+  EXPECT_GE(model_->h_max.full_spectrum_terms(), 30);
+  EXPECT_LE(model_->h_max.full_spectrum_terms(), 50);
+  const se::TableErrors e = se::node_errors(*db_, *grids_, pair_->i);
+  EXPECT_LT(e.mean_h_over_d, 0.006);
+  EXPECT_LT(e.mean_n1_deg, 2.0);
+}
+
+// Between the nodes the bilinear lookup adds its own error; against fresh exact solves at 1000 random angles the
+// mean h_max error stays below 0.006 D and the mean n1 error below 2.5 degrees (measured 0.0034 D and 2.06 deg;
+// the thesis's 2 degrees is quoted at the nodes).
+TEST_F(ThesisShapeTable, RandomPointErrorsAgainstExactSolver) {
+  const se::TableErrors e = se::random_point_errors(*model_, *grids_, 1000, 7);
+  EXPECT_LT(e.mean_h_over_d, 0.006);
+  EXPECT_LT(e.mean_n1_deg, 2.5);
+}
+
+// World-frame contact from the table (thesis lookup, and the linearised one) against the exact solver at random
+// positions and orientations with delta_h in (0, 10 %): the depth error is bounded by the h_max error (0.006 D
+// mean) plus second-order terms, so the mean depth error must stay below 0.006 D = 0.012 here (a = 1, D = 2).
+TEST_F(ThesisShapeTable, WorldFrameContactAgreesWithExactSolver) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const se::FourierTableView tv = grids_->view();
+  double sum = 0.0, sum_fast = 0.0, point = 0.0, point_fast = 0.0;
+  int count = 0;
+  for (int c = 0; c < 300; ++c) {
+    const double theta = 2 * M_PI * U(rng), phi = 2 * M_PI * U(rng), ai = 2 * M_PI * U(rng);
+    const se::OnsetResult on = se::onset_contact(pair_->i, pair_->j, theta, phi);
+    ASSERT_TRUE(on.ok());
+    const double L = (1.0 - 0.1 * U(rng)) * on.h_max;
+    const se::Vec2 xi{U(rng), U(rng)};
+    const se::Body bi{pair_->i, xi, ai}, bj{pair_->j, xi + L * se::unit_from_angle(theta + ai), ai + phi};
+    const se::ContactGeometry exact = se::solve_common_normal(bi, bj);
+    const se::ContactGeometry table = se::table_contact(tv, bi, bj);
+    const se::ContactGeometry fast = se::table_contact_linearised(tv, bi, bj);
+    ASSERT_TRUE(exact.ok());
+    sum += std::fabs(table.depth - exact.depth);
+    sum_fast += std::fabs(fast.depth - exact.depth);
+    point += se::norm(table.point - exact.point);
+    point_fast += se::norm(fast.point - exact.point);
+    ++count;
+  }
+  std::printf("mean |d_n error|: table %.3g, linearised %.3g; mean contact point error: %.3g, %.3g (D = 2)\n",
+              sum / count, sum_fast / count, point / count, point_fast / count);
+  EXPECT_LT(sum / count, 0.012);
+  EXPECT_LT(sum_fast / count, 0.012);
+  // The contact point inherits the normal's error times the local radius of curvature; the thesis gives no
+  // bound, so a loose 0.02 D = 0.04 is asserted for both lookups (it guards against a wrong frame or sign,
+  // which would give errors of order D).
+  EXPECT_LT(point / count, 0.04);
+  EXPECT_LT(point_fast / count, 0.04);
+}
+
+// Binary mixture (Figure 7-15 shapes: I eta = 3, alpha = 1; II eta = 1.5, alpha = 3, both of circumscribed
+// radius 1): the I-II table used with i of shape II (roles exchanged) gives the exact solver's depth and normal
+// within the table's error: mean depth error below 0.006 D and mean normal error below 3 degrees (a coarse
+// 120-node grid keeps the test fast; at 360 nodes the errors are smaller).
+TEST(FourierTableMixture, EitherOrderAgreesWithExactSolver) {
+  const se::Shape one = se::make_shape(3.0, 1.0, 1.0 / se::circumscribed_radius(se::make_shape(3.0, 1.0)));
+  const se::Shape two = se::make_shape(1.5, 3.0);
+  const se::ShapePair pair{one, two};
+  const se::OverlapGrids db = se::build_overlap_database(pair, 120);
+  const se::FourierTableGrids grids = se::evaluate_fourier_table(se::make_fourier_table(pair, db, 0.02));
+  const se::FourierTableView tv = grids.view();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  double depth_err = 0.0, normal_err = 0.0;
+  const int count = 200;
+  for (int c = 0; c < count; ++c) {
+    const double theta = 2 * M_PI * U(rng), phi = 2 * M_PI * U(rng), ai = 2 * M_PI * U(rng);
+    const se::OnsetResult on = se::onset_contact(two, one, theta, phi);  // i = shape II, j = shape I
+    ASSERT_TRUE(on.ok());
+    const double L = (1.0 - 0.08 * U(rng) - 0.01) * on.h_max;
+    const se::Body bi{two, {0.0, 0.0}, ai}, bj{one, L * se::unit_from_angle(theta + ai), ai + phi};
+    const se::ContactGeometry exact = se::solve_common_normal(bi, bj);
+    const se::ContactGeometry table = se::table_contact_either_order(tv, bi, bj, true);
+    ASSERT_TRUE(exact.ok());
+    depth_err += std::fabs(table.depth - exact.depth) / (2.0 * count);
+    normal_err += se::angle_between_deg(table.normal, exact.normal) / count;
+  }
+  EXPECT_LT(depth_err, 0.006);
+  EXPECT_LT(normal_err, 3.0);
+}
