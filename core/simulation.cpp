@@ -205,7 +205,7 @@ void Simulation::rebuild_neighbors() {
   const CellGrid grid = make_cell_grid(box_, s_.x, np_, cutoff);
   CellSort sorted = sort_by_cell(grid, s_.x, np_);
   const auto perm = sorted.perm;
-  View<const size_t*> perm_c = perm;
+  View<const SortIndex*> perm_c = perm;
   s_.x = permuted(s_.x, perm);
   s_.v = permuted(s_.v, perm);
   s_.w = permuted(s_.w, perm);
@@ -224,7 +224,7 @@ void Simulation::rebuild_neighbors() {
   force_scatter_ = ScatterVec(s_.force);
   torque_scatter_ = ScatterVec(s_.torque);
 
-  View<const size_t*> start = sorted.cell_start;
+  View<const SortIndex*> start = sorted.cell_start;
   View<const int*> count = sorted.cell_count;
   NeighborList fresh;
   fresh.capacity = list_.capacity;

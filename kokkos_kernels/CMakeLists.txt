@@ -4,7 +4,3 @@ target_include_directories(sievelab_kernels INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_kernels INTERFACE Kokkos::kokkos)
 # The kernels never read errno: let sqrt() compile to the bare instruction.
 target_compile_options(sievelab_kernels INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
-# CPU builds that run where they are built may use the whole instruction set (FMA) in the DEM kernels.
-if(SIEVELAB_NATIVE)
-  target_compile_options(sievelab_kernels INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-march=native>)
-endif()

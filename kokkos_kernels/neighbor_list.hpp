@@ -7,6 +7,9 @@
 
 namespace sievelab {
 
+// Index type of Kokkos::BinSort's permutation and offsets (size_t on the host, unsigned int on CUDA).
+using SortIndex = MemSpace::size_type;
+
 struct NeighborList {
   View<int**> neigh;  // (particle, slot) → partner index, partner > particle
   IntView nnum;       // partners per particle
@@ -69,8 +72,8 @@ inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double 
 
 // The sort of particles by cell: the permutation (new row → old row) and each cell's range of rows.
 struct CellSort {
-  View<size_t*> perm;
-  View<size_t*> cell_start;
+  View<SortIndex*> perm;
+  View<SortIndex*> cell_start;
   View<const int*> cell_count;
 };
 
@@ -87,30 +90,36 @@ inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, int np) {
   return {sorter.get_permute_vector(), sorter.get_bin_offsets(), sorter.get_bin_count()};
 }
 
+// One row of a per-particle view (rank 1, 2 or 3), copied from row `src` of `in` to row `i` of `out`.
+template <class V>
+KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 1> copy_row(const V& out, const V& in, int i, int src) {
+  out(i) = in(src);
+}
+template <class V>
+KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 2> copy_row(const V& out, const V& in, int i, int src) {
+  for (size_t c = 0; c < in.extent(1); ++c) out(i, c) = in(src, c);
+}
+template <class V>
+KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 3> copy_row(const V& out, const V& in, int i, int src) {
+  for (size_t c = 0; c < in.extent(1); ++c)
+    for (size_t d = 0; d < in.extent(2); ++d) out(i, c, d) = in(src, c, d);
+}
+
 // Gathers rows of a per-particle view into the sorted order: out(i) = in(perm(i)).
 template <class V, class P>
 V permuted(const V& in, const P& perm) {
   V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, in.label()), in.layout());
   const int np = static_cast<int>(perm.extent(0));
   Kokkos::parallel_for(
-      "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        const int src = static_cast<int>(perm(i));
-        if constexpr (V::rank == 1) {
-          out(i) = in(src);
-        } else if constexpr (V::rank == 2) {
-          for (size_t c = 0; c < in.extent(1); ++c) out(i, c) = in(src, c);
-        } else {
-          for (size_t c = 0; c < in.extent(1); ++c)
-            for (size_t d = 0; d < in.extent(2); ++d) out(i, c, d) = in(src, c, d);
-        }
-      });
+      "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i) { copy_row(out, in, i, static_cast<int>(perm(i))); });
   return out;
 }
 
 // Fills the half list for particles already sorted by cell. Returns the largest partner count, so that
 // the caller can grow the list and build again when it did not fit.
 inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, const ScalarView& radius,
-                           const IntView& scene, int np, double skin, const View<const size_t*>& cell_start,
+                           const IntView& scene, int np, double skin, const View<const SortIndex*>& cell_start,
                            const View<const int*>& cell_count, NeighborList& list) {
   auto neigh = list.neigh;
   auto nnum = list.nnum;
@@ -169,7 +178,7 @@ inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, 
 
 // Carries the tangential history across a rebuild. The old list is indexed in the old order; perm maps new
 // index → old index. A pair found under either partner keeps its ξ (ξ_ji = −ξ_ij).
-inline void remap_history(const NeighborList& old_list, const View<const size_t*>& perm, NeighborList& list,
+inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, NeighborList& list,
                           int np) {
   auto on = old_list.neigh;
   auto onum = old_list.nnum;

@@ -142,7 +142,9 @@ POPTS=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DKokkos_ROOT="$KPREFIX" -DSIEVELAB_BACK
 # CPU builds run where they are built: use the whole instruction set (FMA, AVX2). CUDA binaries travel to
 # the GPU machine, whose CPU may differ, so they stay generic.
 [ "$BACKEND" = cuda ] || POPTS+=(-DSIEVELAB_NATIVE=ON)
-[ "$BACKEND" = cuda ] && POPTS+=(-DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper")
+# CUDA: g++ stays the compiler; Kokkos's installed launcher sends only the targets that link Kokkos::kokkos
+# through nvcc_wrapper (ml/ and toml++ code never see nvcc).
+[ "$BACKEND" = cuda ] && POPTS+=(-DCMAKE_CXX_COMPILER=g++)
 log "building sievelab ($BACKEND, $BUILD_TYPE) in $BDIR"
 cmake -S "$ROOT" -B "$BDIR" "${POPTS[@]}" >/dev/null
 cmake --build "$BDIR" -j "$JOBS"

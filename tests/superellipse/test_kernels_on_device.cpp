@@ -14,6 +14,24 @@
 
 namespace se = sievelab::superellipse;
 
+namespace {
+// The kernel lives in a free function: nvcc refuses an extended lambda inside a TEST body (a private member).
+void run_contacts(int n, const Kokkos::View<se::Body*>& vi, const Kokkos::View<se::Body*>& vj,
+                  const se::FourierTableView& tv, const se::PairMaterial& mat, const Kokkos::View<double*>& depth_exact,
+                  const Kokkos::View<double*>& depth_table, const Kokkos::View<double*>& force_x) {
+  Kokkos::parallel_for(
+      "superellipse_contacts", n, KOKKOS_LAMBDA(const int k) {
+        const se::ContactGeometry g = se::solve_common_normal(vi(k), vj(k));
+        depth_exact(k) = g.ok() ? g.depth : -1.0;
+        depth_table(k) = se::table_contact(tv, vi(k), vj(k)).depth;
+        const se::ParticleState2D pi{vi(k).shape, vi(k).position, vi(k).angle, {0.0, 0.0}, 0.0, 1.0};
+        const se::ParticleState2D pj{vj(k).shape, vj(k).position, vj(k).angle, {-0.1, 0.0}, 0.0, 1.0};
+        double xi = 0.0;
+        force_x(k) = se::contact_force(pi, pj, g, mat, 1e-5, xi).force_i.x;
+      });
+}
+}  // namespace
+
 TEST(SuperellipseKernels, SameResultsInsideParallelFor) {
   Kokkos::ScopeGuard guard;
   const se::Shape s = se::make_shape(2.5, 2.0);
@@ -47,16 +65,7 @@ TEST(SuperellipseKernels, SameResultsInsideParallelFor) {
   }
   const se::FourierTableView tv{grids.values.n, nodes.data(), 1.0};
   const se::PairMaterial mat{1e7, 0.29, 1e7, 0.29, 0.3, 0.3, 0.3, 0.005};
-  Kokkos::parallel_for(
-      "superellipse_contacts", n, KOKKOS_LAMBDA(const int k) {
-        const se::ContactGeometry g = se::solve_common_normal(vi(k), vj(k));
-        depth_exact(k) = g.ok() ? g.depth : -1.0;
-        depth_table(k) = se::table_contact(tv, vi(k), vj(k)).depth;
-        const se::ParticleState2D pi{vi(k).shape, vi(k).position, vi(k).angle, {0.0, 0.0}, 0.0, 1.0};
-        const se::ParticleState2D pj{vj(k).shape, vj(k).position, vj(k).angle, {-0.1, 0.0}, 0.0, 1.0};
-        double xi = 0.0;
-        force_x(k) = se::contact_force(pi, pj, g, mat, 1e-5, xi).force_i.x;
-      });
+  run_contacts(n, vi, vj, tv, mat, depth_exact, depth_table, force_x);
   auto he = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), depth_exact);
   auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), depth_table);
   auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), force_x);
