@@ -29,7 +29,10 @@ double reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b) {
   double r = 0.0;
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T>(0, np), k, Kokkos::Max<double>(r));
+    // Dynamic schedule: rows are sorted by cell, so the dense bed sits at one end of the index range and a
+    // static split would give one thread most of the contacts (ignored on GPUs).
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Dynamic>>(0, np), k,
+                            Kokkos::Max<double>(r));
   };
   if (a && b) run(Tag<true, true>{});
   else if (a) run(Tag<true, false>{});
