@@ -18,7 +18,7 @@ add_executable(sievelab_dem_tests
 )
 target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
-gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS dem)
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS dem)
 
 if(TARGET sievelab_ml)
   add_subdirectory(ml)

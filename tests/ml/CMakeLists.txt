@@ -1,13 +1,16 @@
 # Tests of sievelab_ml. Fixtures (and the scripts that made them) live in fixtures/.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-set(SIEVELAB_ML_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+# The fixture folder reaches the code through a generated header: a quoted -D string does not survive every
+# compiler launcher (Kokkos's nvcc_wrapper launcher in CUDA builds).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/ml_fixture_dir.hpp
+     "#pragma once\n#define SIEVELAB_ML_FIXTURES \"${CMAKE_CURRENT_SOURCE_DIR}/fixtures\"\n")
 
 function(sievelab_ml_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE sievelab_ml GTest::gtest_main sievelab_warnings)
-  target_compile_definitions(${name} PRIVATE SIEVELAB_ML_FIXTURES="${SIEVELAB_ML_FIXTURES}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ml)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ml)
 endfunction()
 
 sievelab_ml_test(test_ml_data test_table.cpp test_split.cpp test_metrics.cpp)

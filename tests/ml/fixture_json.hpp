@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "ml_fixture_dir.hpp"
+
 namespace sievelab::ml::testing {
 
 inline nlohmann::json load_fixture(const std::string& name) {

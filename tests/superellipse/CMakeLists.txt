@@ -12,7 +12,7 @@ add_executable(sievelab_superellipse_tests
   test_kernels_on_device.cpp
 )
 target_link_libraries(sievelab_superellipse_tests PRIVATE sievelab_superellipse GTest::gtest_main sievelab_warnings)
-gtest_discover_tests(sievelab_superellipse_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS superellipse)
+gtest_discover_tests(sievelab_superellipse_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS superellipse)
 
 # The CLI as users (and these tests) inspect a table: the exact column must print the ORACLES.md number
 # (a = 1, b = 0.5, eta = 2, theta = phi = 45 deg: h_max = 1.667928, n0 at 70.664 deg), and bad input must fail
