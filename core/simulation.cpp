@@ -113,7 +113,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   for (const auto& w : spec.walls) moving_ = moving_ || w.amplitude > 0;
   upload(spec);
   rebuild_neighbors();
-  compute_forces();
+  compute_forces(dt_);
 }
 
 void Simulation::upload(const SystemSpec& spec) {
@@ -249,12 +249,18 @@ void Simulation::rebuild_neighbors() {
   ++rebuilds_;
 }
 
+void Simulation::evaluate_forces() {
+  Kokkos::deep_copy(s_.force, 0.0);
+  Kokkos::deep_copy(s_.torque, 0.0);
+  compute_forces(0.0);
+}
+
 void Simulation::reset_history() {
   Kokkos::deep_copy(list_.hist, 0.0);
   Kokkos::deep_copy(s_.wall_hist, 0.0);
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double history_dt) {
   // Force and torque arrays are zero here: the kick-drift kernel cleared them after using them (and the
   // constructor allocates them zeroed). Per-thread copies of a duplicated ScatterView are cleared here.
   using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
@@ -277,7 +283,7 @@ void Simulation::compute_forces() {
   pk.force = force_scatter_;
   pk.torque = torque_scatter_;
   pk.box = box_;
-  pk.dt = dt_;
+  pk.dt = history_dt;
   double max_ratio = reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_);
   Kokkos::Experimental::contribute(s_.force, force_scatter_);
   Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
@@ -297,7 +303,7 @@ void Simulation::compute_forces() {
     wk.hist = s_.wall_hist;
     wk.coeffs = coeffs_;
     wk.time = time_;
-    wk.dt = dt_;
+    wk.dt = history_dt;
     wk.nwalls = nwalls_;
     max_ratio = std::max(max_ratio, reduce_max_walls(wk, np_, friction_, rolling_, moving_));
   }
@@ -319,7 +325,7 @@ void Simulation::step(long n) {
     time_ += dt_;
     ++steps_;
     if (mon.max_disp2 > half_skin2) rebuild_neighbors();
-    compute_forces();
+    compute_forces(dt_);
     KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};
     Kokkos::parallel_for("sievelab::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
   }

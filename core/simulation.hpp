@@ -47,6 +47,9 @@ class Simulation {
   void step(long n = 1);
   void rebuild_neighbors();  // also called automatically when some particle moved more than skin/2
   void reset_history();      // forget every tangential displacement (particle–particle and particle–wall)
+  // Recompute forces and torques from the current state without advancing the contact history (dt = 0 in
+  // the ξ update of Eq. 4.4): what the last step computed, evaluated again, e.g. after a rebuild.
+  void evaluate_forces();
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -71,7 +74,7 @@ class Simulation {
 
  private:
   void upload(const SystemSpec& spec);
-  void compute_forces();
+  void compute_forces(double history_dt);
   void check_overlap(double max_ratio) const;
   void report_nonfinite() const;
 

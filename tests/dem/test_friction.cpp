@@ -64,34 +64,33 @@ TEST(Friction, SlidesAboveTheFrictionAngleWithTheCoulombAcceleration) {
 }
 
 TEST(Friction, TangentialForceIsContinuousAcrossAForcedRebuild) {
-  // A settling frictional bed; A steps on, B is re-sorted and rebuilt first, C is rebuilt and forgets its
-  // history. A and B must agree (to summation-order round-off); C must not (so the history matters here).
+  // A settling frictional bed. The forces are evaluated on one state (history not advanced), the bed is
+  // re-sorted and its list rebuilt by hand, and the forces are evaluated again with the carried-over history:
+  // they must agree to summation-order round-off (the re-sort changes the order; on CUDA the atomics do too). A control that
+  // forgets the history must differ, so the history really carries force here. One simulation only, so the
+  // test holds on backends whose runs are not bitwise repeatable.
   SettleParams sp;
   sp.n = 400;
   sp.side = 0.012;
-  const SystemSpec spec = settle_scene(sp);
-  Simulation a(spec), b(spec), c(spec);
-  const long warm = static_cast<long>(0.08 / a.dt());
-  a.step(warm);
-  b.step(warm);
-  c.step(warm);
-  const auto tags_before = b.permutation_tags();
-  b.rebuild_neighbors();
-  c.rebuild_neighbors();
-  c.reset_history();
-  a.step(1);
-  b.step(1);
-  c.step(1);
-  const HostSnapshot ha = a.snapshot(), hb = b.snapshot(), hc = c.snapshot();
-  double scale = 0, diff_b = 0, diff_c = 0;
-  for (size_t i = 0; i < ha.force.size(); ++i)
+  Simulation sim(settle_scene(sp));
+  sim.step(static_cast<long>(0.08 / sim.dt()));
+  sim.evaluate_forces();
+  const HostSnapshot before = sim.snapshot();
+  const long rebuilds = sim.rebuilds();
+  sim.rebuild_neighbors();
+  sim.evaluate_forces();
+  const HostSnapshot after = sim.snapshot();
+  sim.reset_history();
+  sim.evaluate_forces();
+  const HostSnapshot forgotten = sim.snapshot();
+  double scale = 0, diff_rebuilt = 0, diff_forgotten = 0;
+  for (size_t i = 0; i < before.force.size(); ++i)
     for (int k = 0; k < 3; ++k) {
-      scale = std::max(scale, std::fabs(ha.force[i][k]));
-      diff_b = std::max(diff_b, std::fabs(ha.force[i][k] - hb.force[i][k]));
-      diff_c = std::max(diff_c, std::fabs(ha.force[i][k] - hc.force[i][k]));
+      scale = std::max(scale, std::fabs(before.force[i][k]));
+      diff_rebuilt = std::max(diff_rebuilt, std::fabs(before.force[i][k] - after.force[i][k]));
+      diff_forgotten = std::max(diff_forgotten, std::fabs(before.force[i][k] - forgotten.force[i][k]));
     }
-  EXPECT_LT(diff_b, 1e-9 * scale);
-  EXPECT_GT(diff_c, 1e-3 * scale);
-  EXPECT_GT(b.rebuilds(), a.rebuilds());
-  (void)tags_before;
+  EXPECT_LT(diff_rebuilt, 1e-9 * scale);
+  EXPECT_GT(diff_forgotten, 1e-3 * scale);
+  EXPECT_EQ(sim.rebuilds(), rebuilds + 1);
 }
