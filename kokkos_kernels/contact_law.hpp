@@ -86,15 +86,9 @@ KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const PairCoeffs& c, double fn, dou
 }
 
 // Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂
-// (unit_or_zero below: zero when the particle does not spin).
+// (ω·(1/|ω|), zero when the particle does not spin; the kick-drift kernel keeps 1/|ω| per particle).
 KOKKOS_INLINE_FUNCTION Vec3 rolling_torque(const PairCoeffs& c, double r, double fn, Vec3 w_hat) {
   return (-c.mu_r * r * fn) * w_hat;
-}
-
-// ω̂ = ω/|ω| (zero for ω = 0).
-KOKKOS_INLINE_FUNCTION Vec3 unit_or_zero(Vec3 w) {
-  const double l2 = dot(w, w);
-  return l2 > 0.0 ? (1.0 / Kokkos::Experimental::sqrt(l2)) * w : Vec3{0.0, 0.0, 0.0};
 }
 
 }  // namespace sievelab

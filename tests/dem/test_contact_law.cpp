@@ -77,7 +77,7 @@ TEST(ContactLaw, HistoryIsRotatedOntoTheTangentPlaneKeepingItsLength) {
 
 TEST(ContactLaw, RollingTorqueIsEq35) {
   const PairCoeffs c = coeffs(1e7, 0.3, 0, 0, 0.01, DampingLaw::Tsuji);
-  const Vec3 t = rolling_torque(c, 1e-3, 2.0, unit_or_zero({0, 3.0, 4.0}));
+  const Vec3 t = rolling_torque(c, 1e-3, 2.0, {0, 0.6, 0.8});  // ω̂ of ω = (0, 3, 4)
   EXPECT_NEAR(t.y, -0.01 * 1e-3 * 2.0 * 0.6, 1e-18);
   EXPECT_NEAR(t.z, -0.01 * 1e-3 * 2.0 * 0.8, 1e-18);
 }
