@@ -10,7 +10,7 @@
 #include <memory>
 #include <random>
 
-#include "bench/ml/machine_info.hpp"
+#include "bench/common/machine_info.hpp"
 #include "ml/gpr.hpp"
 #include "ml/model_file.hpp"
 #include "ml/process_model.hpp"

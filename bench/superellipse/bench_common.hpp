@@ -7,17 +7,12 @@
 #include <string>
 #include <thread>
 
+#include "bench/common/machine_info.hpp"
+
 namespace sievelab::bench {
 
 inline nlohmann::json machine_json() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line, model = "unknown";
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 2);
-      break;
-    }
-  return {{"cpu", model}, {"cores", std::thread::hardware_concurrency()}};
+  return {{"cpu", cpu_model()}, {"cores", std::thread::hardware_concurrency()}};
 }
 
 inline std::string command_line(int argc, char** argv) {
