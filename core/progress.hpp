@@ -14,7 +14,7 @@ class Progress {
     const double since = std::chrono::duration<double>(now - last_).count();
     if (since < 1.0 && t < t_end_) return;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0 ? (steps - steps0_) / elapsed : 0.0;
+    const double rate = elapsed > 0 ? steps / elapsed : 0.0;
     const double frac = t_end_ > 0 ? t / t_end_ : 1.0;
     const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
     std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.0f steps/s  ETA %.0f s\n", t, t_end_, 100.0 * frac, rate,
@@ -25,7 +25,6 @@ class Progress {
  private:
   double t_end_;
   bool enabled_;
-  long steps0_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_ = start_;
 };

@@ -19,8 +19,7 @@ SystemSpec settle_scene(const SettleParams& p) {
   s.set_box({0, 0, 0}, {p.side, p.side, top}, {true, true, false});
   const int mat = s.materials.add({"glass", p.density, p.youngs_modulus, p.poisson});
   s.materials.set_default({DampingLaw::Tsuji, p.gamma_n, p.mu_s, p.mu_r});
-  (void)mat;
-  s.add_wall(plane_wall({0, 0, 0}, {0, 0, 1}, 0));
+  s.add_wall(plane_wall({0, 0, 0}, {0, 0, 1}, mat));
   for (int k = 0; k < p.n; ++k) {
     const int layer = k / per_layer, in_layer = k % per_layer;
     ParticleSpec q;
