@@ -83,18 +83,23 @@ double time_step_rule(const SystemSpec& spec) {
 }
 
 Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec_(spec), opt_(options) {
-  if (spec.particles.empty()) throw InputError("the system has no particles");
+  if (spec.particles.empty() && !(opt_.r_max > 0 && (opt_.dt_rule > 0 || opt_.dt > 0)))
+    throw InputError("the system has no particles (a system filled later needs SimOptions::r_max and dt_rule)");
+  if (!(opt_.r_max >= 0) || !(opt_.dt_rule >= 0)) throw InputError("SimOptions r_max and dt_rule must be >= 0");
   box_ = spec.box;
   np_ = static_cast<int>(spec.particles.size());
+  next_tag_ = np_;
   nwalls_ = static_cast<int>(spec.walls.size());
-  dt_rule_ = time_step_rule(spec);
-  dt_ = opt_.dt > 0 ? opt_.dt : dt_rule_;
+  dt_rule_ = spec.particles.empty() ? opt_.dt_rule : time_step_rule(spec);
+  if (opt_.dt_rule > 0) dt_rule_ = std::min(dt_rule_, opt_.dt_rule);
   if (!(opt_.dt >= 0) || !std::isfinite(opt_.dt)) throw InputError("dt = " + num(opt_.dt) + " must be >= 0 (0: the rule)");
-  if (dt_ > 3.0 * dt_rule_ && !opt_.force_dt)
+  dt_ = opt_.dt > 0 ? opt_.dt : dt_rule_;
+  if (dt_rule_ > 0 && dt_ > 3.0 * dt_rule_ && !opt_.force_dt)
     throw InputError("dt = " + num(dt_) + " s exceeds the stability limit 3 x dt_rule = " + num(3.0 * dt_rule_) +
                      " s (dt_rule = 0.1*sqrt(m/k) = " + num(dt_rule_) + " s, chapter 3.2.1); force it with --force-dt (SimOptions::force_dt)");
   if (dt_ > dt_rule_ && opt_.warn)
     std::cerr << "sievelab: warning: dt = " << dt_ << " s is above the rule dt_rule = " << dt_rule_ << " s\n";
+  r_max_ = opt_.r_max;
   for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
   skin_ = opt_.skin > 0 ? opt_.skin : 0.2 * r_max_;
   if (!(opt_.skin >= 0)) throw InputError("skin = " + num(opt_.skin) + " must be >= 0");
@@ -112,6 +117,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
     }
   for (const auto& w : spec.walls) moving_ = moving_ || w.amplitude > 0;
   upload(spec);
+  spec_.particles.clear();  // the state lives in the Views from here on
   rebuild_neighbors();
   compute_forces(dt_);
 }
@@ -133,49 +139,7 @@ void Simulation::upload(const SystemSpec& spec) {
   s_.scene_id = IntView("scene_id", np_);
   s_.tag = IntView("tag", np_);
   s_.wall_hist = HistoryView("wall_hist", np_, std::max(nwalls_, 1));
-  auto hx = Kokkos::create_mirror_view(s_.x);
-  auto hv = Kokkos::create_mirror_view(s_.v);
-  auto hw = Kokkos::create_mirror_view(s_.w);
-  auto hr = Kokkos::create_mirror_view(s_.radius);
-  auto hm = Kokkos::create_mirror_view(s_.mass);
-  auto him = Kokkos::create_mirror_view(s_.inv_mass);
-  auto hii = Kokkos::create_mirror_view(s_.inv_inertia);
-  auto hwn = Kokkos::create_mirror_view(s_.w_inv_norm);
-  auto hmat = Kokkos::create_mirror_view(s_.material);
-  auto hc = Kokkos::create_mirror_view(s_.class_id);
-  auto hs = Kokkos::create_mirror_view(s_.scene_id);
-  auto ht = Kokkos::create_mirror_view(s_.tag);
-  for (int i = 0; i < np_; ++i) {
-    const auto& p = spec.particles[i];
-    for (int a = 0; a < 3; ++a) {
-      hx(i, a) = box_.wrap(a, p.x[a]);
-      hv(i, a) = p.v[a];
-      hw(i, a) = p.w[a];
-    }
-    const double wl = std::sqrt(p.w[0] * p.w[0] + p.w[1] * p.w[1] + p.w[2] * p.w[2]);
-    hwn(i) = wl > 0 ? 1.0 / wl : 0.0;
-    const double m = spec.materials.material(p.material).density * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;
-    hr(i) = p.radius;
-    hm(i) = m;
-    him(i) = 1.0 / m;
-    hii(i) = 1.0 / (0.4 * m * p.radius * p.radius);  // solid sphere I = 2/5 m R²
-    hmat(i) = p.material;
-    hc(i) = p.class_id;
-    hs(i) = p.scene_id;
-    ht(i) = i;
-  }
-  Kokkos::deep_copy(s_.x, hx);
-  Kokkos::deep_copy(s_.v, hv);
-  Kokkos::deep_copy(s_.w, hw);
-  Kokkos::deep_copy(s_.radius, hr);
-  Kokkos::deep_copy(s_.mass, hm);
-  Kokkos::deep_copy(s_.inv_mass, him);
-  Kokkos::deep_copy(s_.inv_inertia, hii);
-  Kokkos::deep_copy(s_.w_inv_norm, hwn);
-  Kokkos::deep_copy(s_.material, hmat);
-  Kokkos::deep_copy(s_.class_id, hc);
-  Kokkos::deep_copy(s_.scene_id, hs);
-  Kokkos::deep_copy(s_.tag, ht);
+  set_particle_rows(spec.particles, 0, 0);
 
   const int nm = spec.materials.size();
   coeffs_ = View<PairCoeffs**>("pair_coeffs", nm, nm);
@@ -196,8 +160,186 @@ void Simulation::upload(const SystemSpec& spec) {
   torque_scatter_ = ScatterVec(s_.torque);
 }
 
-void Simulation::rebuild_neighbors() {
-  // 1. wrap periodic coordinates, 2. sort by cell, 3. build the half list, 4. carry the history over.
+// Writes particles into rows [first_row, first_row + n) of the state (allocated), tags from first_tag.
+void Simulation::set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag) {
+  const int n = static_cast<int>(particles.size());
+  if (n == 0) return;
+  ParticleState t;  // the new rows, filled on the host, then copied into place on the device
+  t.x = VecView("x", n);
+  t.v = VecView("v", n);
+  t.w = VecView("omega", n);
+  t.radius = ScalarView("radius", n);
+  t.mass = ScalarView("mass", n);
+  t.inv_mass = ScalarView("inv_mass", n);
+  t.inv_inertia = ScalarView("inv_inertia", n);
+  t.w_inv_norm = ScalarView("w_inv_norm", n);
+  t.material = IntView("material", n);
+  t.class_id = IntView("class_id", n);
+  t.scene_id = IntView("scene_id", n);
+  t.tag = IntView("tag", n);
+  auto hx = Kokkos::create_mirror_view(t.x);
+  auto hv = Kokkos::create_mirror_view(t.v);
+  auto hw = Kokkos::create_mirror_view(t.w);
+  auto hr = Kokkos::create_mirror_view(t.radius);
+  auto hm = Kokkos::create_mirror_view(t.mass);
+  auto him = Kokkos::create_mirror_view(t.inv_mass);
+  auto hii = Kokkos::create_mirror_view(t.inv_inertia);
+  auto hwn = Kokkos::create_mirror_view(t.w_inv_norm);
+  auto hmat = Kokkos::create_mirror_view(t.material);
+  auto hc = Kokkos::create_mirror_view(t.class_id);
+  auto hs = Kokkos::create_mirror_view(t.scene_id);
+  auto ht = Kokkos::create_mirror_view(t.tag);
+  for (int i = 0; i < n; ++i) {
+    const auto& p = particles[i];
+    for (int a = 0; a < 3; ++a) {
+      hx(i, a) = box_.wrap(a, p.x[a]);
+      hv(i, a) = p.v[a];
+      hw(i, a) = p.w[a];
+    }
+    const double wl = std::sqrt(p.w[0] * p.w[0] + p.w[1] * p.w[1] + p.w[2] * p.w[2]);
+    hwn(i) = wl > 0 ? 1.0 / wl : 0.0;
+    const double m = spec_.materials.material(p.material).density * 4.0 / 3.0 * kPi * p.radius * p.radius * p.radius;
+    hr(i) = p.radius;
+    hm(i) = m;
+    him(i) = 1.0 / m;
+    hii(i) = 1.0 / (0.4 * m * p.radius * p.radius);  // solid sphere I = 2/5 m R²
+    hmat(i) = p.material;
+    hc(i) = p.class_id;
+    hs(i) = p.scene_id;
+    ht(i) = first_tag + i;
+  }
+  Kokkos::deep_copy(t.x, hx);
+  Kokkos::deep_copy(t.v, hv);
+  Kokkos::deep_copy(t.w, hw);
+  Kokkos::deep_copy(t.radius, hr);
+  Kokkos::deep_copy(t.mass, hm);
+  Kokkos::deep_copy(t.inv_mass, him);
+  Kokkos::deep_copy(t.inv_inertia, hii);
+  Kokkos::deep_copy(t.w_inv_norm, hwn);
+  Kokkos::deep_copy(t.material, hmat);
+  Kokkos::deep_copy(t.class_id, hc);
+  Kokkos::deep_copy(t.scene_id, hs);
+  Kokkos::deep_copy(t.tag, ht);
+  ParticleState d = s_;
+  Kokkos::parallel_for(
+      "sievelab::set_particle_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        const int r = first_row + i;
+        copy_row(d.x, t.x, r, i);
+        copy_row(d.x_build, t.x, r, i);
+        copy_row(d.v, t.v, r, i);
+        copy_row(d.w, t.w, r, i);
+        copy_row(d.radius, t.radius, r, i);
+        copy_row(d.mass, t.mass, r, i);
+        copy_row(d.inv_mass, t.inv_mass, r, i);
+        copy_row(d.inv_inertia, t.inv_inertia, r, i);
+        copy_row(d.w_inv_norm, t.w_inv_norm, r, i);
+        copy_row(d.material, t.material, r, i);
+        copy_row(d.class_id, t.class_id, r, i);
+        copy_row(d.scene_id, t.scene_id, r, i);
+        copy_row(d.tag, t.tag, r, i);
+        for (int a = 0; a < 3; ++a) d.force(r, a) = d.torque(r, a) = 0.0;
+        for (std::size_t k = 0; k < d.wall_hist.extent(1); ++k)
+          for (int a = 0; a < 3; ++a) d.wall_hist(r, k, a) = 0.0;
+      });
+}
+
+int Simulation::add_particles(const std::vector<ParticleSpec>& particles) {
+  const int n = static_cast<int>(particles.size());
+  const int first_tag = next_tag_;
+  if (n == 0) return first_tag;
+  for (int i = 0; i < n; ++i) {
+    const std::string who = "particle " + std::to_string(next_tag_ + i) + ": ";
+    validate_particle(particles[i], spec_.materials, who);
+    if (particles[i].radius > r_max_ * (1.0 + 1e-12))
+      throw InputError(who + "radius " + num(particles[i].radius) + " m exceeds the largest radius " + num(r_max_) +
+                       " m the simulation was set up for (SimOptions::r_max)");
+  }
+  const int old = np_;
+  np_ += n;
+  // Kokkos::resize keeps the rows present and zero-fills the new ones (an empty neighbour row each)
+  Kokkos::resize(s_.x, np_);
+  Kokkos::resize(s_.v, np_);
+  Kokkos::resize(s_.w, np_);
+  Kokkos::resize(s_.force, np_);
+  Kokkos::resize(s_.torque, np_);
+  Kokkos::resize(s_.x_build, np_);
+  Kokkos::resize(s_.radius, np_);
+  Kokkos::resize(s_.mass, np_);
+  Kokkos::resize(s_.inv_mass, np_);
+  Kokkos::resize(s_.inv_inertia, np_);
+  Kokkos::resize(s_.w_inv_norm, np_);
+  Kokkos::resize(s_.material, np_);
+  Kokkos::resize(s_.class_id, np_);
+  Kokkos::resize(s_.scene_id, np_);
+  Kokkos::resize(s_.tag, np_);
+  Kokkos::resize(s_.wall_hist, np_, s_.wall_hist.extent(1));
+  Kokkos::resize(list_.neigh, np_, list_.capacity);
+  Kokkos::resize(list_.nnum, np_);
+  Kokkos::resize(list_.hist, np_, list_.capacity);
+  set_particle_rows(particles, old, first_tag);
+  next_tag_ += n;
+  rebuild_neighbors();
+  return first_tag;
+}
+
+std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& sinks) {
+  std::vector<RemovedParticle> out;
+  if (sinks.empty() || np_ == 0) return out;
+  View<Sink*> dsinks("sinks", sinks.size());
+  auto hsinks = Kokkos::create_mirror_view(dsinks);
+  for (std::size_t k = 0; k < sinks.size(); ++k) hsinks(k) = sinks[k];
+  Kokkos::deep_copy(dsinks, hsinks);
+  IntView hit("sink_hit", np_);  // sink index + 1, 0: kept
+  auto x = s_.x;
+  auto cls = s_.class_id;
+  const int nsinks = static_cast<int>(sinks.size());
+  const Box box = box_;
+  int nhit = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::apply_sinks", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, int& count) {
+        for (int k = 0; k < nsinks; ++k) {
+          const Sink& sk = dsinks(k);
+          if (((sk.class_mask >> cls(i)) & 1u) == 0u) continue;
+          const double c = box.periodic[sk.axis] ? box.wrap(sk.axis, x(i, sk.axis)) : x(i, sk.axis);
+          if (c < sk.below || c > sk.above) {
+            hit(i) = k + 1;
+            ++count;
+            return;
+          }
+        }
+      },
+      nhit);
+  if (nhit == 0) return out;
+  auto hhit = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), hit);
+  const HostSnapshot h = snapshot();  // tag order
+  auto htag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.tag);
+  std::map<int, int> sink_of_tag;
+  for (int i = 0; i < np_; ++i)
+    if (hhit(i) != 0) sink_of_tag[htag(i)] = hhit(i) - 1;
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const auto it = sink_of_tag.find(h.tag[k]);
+    if (it == sink_of_tag.end()) continue;
+    RemovedParticle r;
+    r.tag = h.tag[k];
+    r.class_id = h.class_id[k];
+    r.scene_id = h.scene_id[k];
+    r.sink = it->second;
+    r.time = time_;
+    r.radius = h.radius[k];
+    r.x = h.x[k];
+    r.v = h.v[k];
+    out.push_back(r);
+  }
+  rebuild_neighbors(hit, nhit);
+  return out;
+}
+
+void Simulation::rebuild_neighbors() { rebuild_neighbors(IntView(), 0); }
+
+void Simulation::rebuild_neighbors(const IntView& drop, int ndrop) {
+  // 1. wrap periodic coordinates, 2. sort by cell (dropped rows last, then cut off), 3. build the half
+  // list, 4. carry the history over.
   const Box box = box_;
   auto x = s_.x;
   Kokkos::parallel_for(
@@ -206,8 +348,9 @@ void Simulation::rebuild_neighbors() {
       });
   const double cutoff = 2.0 * r_max_ + skin_;
   const CellGrid grid = make_cell_grid(box_, s_.x, np_, cutoff);
-  CellSort sorted = sort_by_cell(grid, s_.x, np_);
-  const auto perm = sorted.perm;
+  CellSort sorted = sort_by_cell(grid, s_.x, np_, drop);
+  np_ -= ndrop;
+  const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
   s_.x = permuted(s_.x, perm);
   s_.v = permuted(s_.v, perm);
@@ -245,6 +388,8 @@ void Simulation::rebuild_neighbors() {
     Kokkos::deep_copy(fresh.hist, 0.0);
   }
   list_ = fresh;
+  if (static_cast<int>(s_.x_build.extent(0)) != np_)
+    s_.x_build = VecView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "x_build"), np_);
   Kokkos::deep_copy(s_.x_build, s_.x);
   ++rebuilds_;
 }
@@ -299,6 +444,7 @@ void Simulation::compute_forces(double history_dt) {
     wk.mass = s_.mass;
     wk.material = s_.material;
     wk.scene = s_.scene_id;
+    wk.class_id = s_.class_id;
     wk.walls = walls_;
     wk.hist = s_.wall_hist;
     wk.coeffs = coeffs_;
@@ -347,15 +493,16 @@ void Simulation::check_overlap(double max_ratio) const {
       if (ratio > best) best = ratio, bi = i, bj = j;
     }
   if (bi >= 0 && best >= 0.99 * max_ratio) {
-    msg << " between particles " << bi << " and " << bj;
+    msg << " between particles " << h.tag[bi] << " and " << h.tag[bj];
   } else {
     for (int i = 0; i < np_; ++i)
       for (int k = 0; k < nwalls_; ++k) {
         Vec3 n;
+        if (!spec_.walls[k].acts_on(h.scene_id[i], h.class_id[i])) continue;
         const double delta = spec_.walls[k].overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
         if (delta / (2.0 * h.radius[i]) > best) best = delta / (2.0 * h.radius[i]), bi = i, bj = k;
       }
-    msg << " between particle " << bi << " and wall " << bj;
+    msg << " between particle " << (bi >= 0 ? h.tag[bi] : -1) << " and wall " << bj;
   }
   msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
   throw SimulationError(msg.str());
@@ -369,12 +516,20 @@ void Simulation::report_nonfinite() const {
   for (int i = 0; i < np_ && shown < 10; ++i)
     for (int a = 0; a < 3; ++a)
       if (!std::isfinite(h.x[i][a]) || !std::isfinite(h.v[i][a]) || std::fabs(h.x[i][a]) > 1e30) {
-        msg << " " << i;
+        msg << " " << h.tag[i];
         ++shown;
         break;
       }
   msg << "; the run blew up (check dt = " << dt_ << " s against the rule " << dt_rule_ << " s)";
   throw SimulationError(msg.str());
+}
+
+std::vector<int> Simulation::rows_by_tag() const {
+  const std::vector<int> tags = permutation_tags();
+  std::vector<int> rows(tags.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<int>(i);
+  std::sort(rows.begin(), rows.end(), [&](int a, int b) { return tags[a] < tags[b]; });
+  return rows;
 }
 
 HostSnapshot Simulation::snapshot() const {
@@ -389,10 +544,11 @@ HostSnapshot Simulation::snapshot() const {
   auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.class_id);
   auto sc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.scene_id);
   auto tag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s_.tag);
+  const std::vector<int> rows = rows_by_tag();
   h.x.resize(np_), h.v.resize(np_), h.w.resize(np_), h.force.resize(np_), h.torque.resize(np_);
-  h.radius.resize(np_), h.mass.resize(np_), h.class_id.resize(np_), h.scene_id.resize(np_);
-  for (int i = 0; i < np_; ++i) {
-    const int k = tag(i);
+  h.radius.resize(np_), h.mass.resize(np_), h.class_id.resize(np_), h.scene_id.resize(np_), h.tag.resize(np_);
+  for (int k = 0; k < np_; ++k) {
+    const int i = rows[k];
     for (int a = 0; a < 3; ++a) {
       h.x[k][a] = x(i, a);
       h.v[k][a] = v(i, a);
@@ -404,6 +560,7 @@ HostSnapshot Simulation::snapshot() const {
     h.mass[k] = m(i);
     h.class_id[k] = c(i);
     h.scene_id[k] = sc(i);
+    h.tag[k] = tag(i);
   }
   return h;
 }
@@ -428,6 +585,8 @@ double Simulation::elastic_energy() const {
   auto x = s_.x;
   auto r = s_.radius;
   auto mat = s_.material;
+  auto scene = s_.scene_id;
+  auto cls = s_.class_id;
   auto neigh = list_.neigh;
   auto nnum = list_.nnum;
   auto coeffs = coeffs_;
@@ -447,6 +606,7 @@ double Simulation::elastic_energy() const {
         }
         for (int k = 0; k < nwalls; ++k) {
           Vec3 n;
+          if (!walls(k).acts_on(scene(i), cls(i))) continue;
           const double delta = walls(k).overlap(xi, r(i), t, n);
           if (delta > 0) sum += hertz_energy(coeffs(mat(i), walls(k).material), r(i), delta);
         }
@@ -458,6 +618,8 @@ double Simulation::elastic_energy() const {
 void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const {
   IntView pc("contacts", np_), wc("wall_contacts", np_);
   auto x = s_.x;
+  auto scene = s_.scene_id;
+  auto cls = s_.class_id;
   auto r = s_.radius;
   auto neigh = list_.neigh;
   auto nnum = list_.nnum;
@@ -477,17 +639,17 @@ void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector
         }
         for (int k = 0; k < nwalls; ++k) {
           Vec3 n;
-          if (walls(k).overlap(xi, r(i), t, n) > 0) wc(i) += 1;
+          if (walls(k).acts_on(scene(i), cls(i)) && walls(k).overlap(xi, r(i), t, n) > 0) wc(i) += 1;
         }
       });
   auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pc);
   auto hw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), wc);
-  const std::vector<int> tags = permutation_tags();
+  const std::vector<int> rows = rows_by_tag();
   particle_contacts.assign(np_, 0);
   wall_contacts.assign(np_, 0);
-  for (int i = 0; i < np_; ++i) {
-    particle_contacts[tags[i]] = hp(i);
-    wall_contacts[tags[i]] = hw(i);
+  for (int k = 0; k < np_; ++k) {
+    particle_contacts[k] = hp(rows[k]);
+    wall_contacts[k] = hw(rows[k]);
   }
 }
 

@@ -10,6 +10,9 @@
 
 namespace sievelab {
 
+class ArchiveWriter;
+class ArchiveReader;
+
 struct SimOptions {
   double dt = 0;             // 0: the rule dt = 0.1·sqrt(m/k) (chapter 3.2.1)
   bool force_dt = false;     // accept dt above 3× the rule
@@ -17,6 +20,25 @@ struct SimOptions {
   bool lock_rotation = false;
   double max_overlap_ratio = 0.2;  // stop when an overlap exceeds this fraction of the smaller diameter
   bool warn = true;          // print warnings (dt above the rule) to stderr
+  // Systems whose particles come later (insertions, feeders): the largest radius that will ever be present
+  // (sets the cut-off and the default skin) and the time-step rule of the particles to come.
+  double r_max = 0;
+  double dt_rule = 0;
+};
+
+// A region that removes the particles entering it: coordinate `axis` below `below` or above `above`, for
+// the classes whose bit is set in class_mask.
+struct Sink {
+  int axis = 2;
+  double below = -1e300, above = 1e300;
+  unsigned class_mask = ~0u;
+};
+
+// A particle taken out by a sink, as it was when removed.
+struct RemovedParticle {
+  int tag = 0, class_id = 0, scene_id = 0, sink = 0;
+  double time = 0, radius = 0;
+  std::array<double, 3> x{0, 0, 0}, v{0, 0, 0};
 };
 
 // Particle state on the device. Rows are reordered by cell at every neighbour rebuild; `tag` keeps the
@@ -29,11 +51,13 @@ struct ParticleState {
   HistoryView wall_hist;  // (particle, wall)
 };
 
-// A host copy of the state, ordered by tag (the order particles were added).
+// A host copy of the state, ordered by tag (the order particles were added; tags of removed particles are
+// not reused, so after a removal index and tag differ: `tag` holds them).
 struct HostSnapshot {
   std::vector<std::array<double, 3>> x, v, w, force, torque;
   std::vector<double> radius, mass;
-  std::vector<int> class_id, scene_id;
+  std::vector<int> class_id, scene_id, tag;
+  std::size_t size() const { return x.size(); }
 };
 
 // The time-step rule of chapter 3.2.1: dt = 0.1·sqrt(m/k), k = Hertz secant stiffness K·sqrt(δ) at overlap
@@ -45,11 +69,21 @@ class Simulation {
   Simulation(const SystemSpec& spec, const SimOptions& options = {});
 
   void step(long n = 1);
+  // Adds particles (validated like SystemSpec::add_particle); their tags continue after the last one given.
+  // Returns the first new tag. Their radius must not exceed the cut-off radius set at construction.
+  int add_particles(const std::vector<ParticleSpec>& particles);
+  // Removes the particles inside any sink and returns them (ordered by tag); sink = index into `sinks`.
+  std::vector<RemovedParticle> apply_sinks(const std::vector<Sink>& sinks);
   void rebuild_neighbors();  // also called automatically when some particle moved more than skin/2
   void reset_history();      // forget every tangential displacement (particle–particle and particle–wall)
   // Recompute forces and torques from the current state without advancing the contact history (dt = 0 in
   // the ξ update of Eq. 4.4): what the last step computed, evaluated again, e.g. after a rebuild.
   void evaluate_forces();
+
+  // Checkpoints: the complete state (particles in row order, neighbour list, contact histories, time,
+  // counters). load_state expects a Simulation built from the same scene (materials, walls, options).
+  void save_state(ArchiveWriter& w) const;
+  void load_state(const ArchiveReader& r);
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -66,14 +100,18 @@ class Simulation {
   HostSnapshot snapshot() const;
   double kinetic_energy() const;   // translational + rotational
   double elastic_energy() const;   // Hertz energy of all particle–particle and particle–wall contacts
-  std::vector<int> permutation_tags() const;
+  std::vector<int> permutation_tags() const;  // tag of each row (tests use it to see a re-sort)
+  int next_tag() const { return next_tag_; }
   // Contacts (overlap > 0) of each particle, ordered by tag: particle–particle and particle–wall.
-  void contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const;  // tag of each row (tests use it to see a re-sort)
+  void contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const;
   // Set the velocity of one particle (by tag) — for tests that launch particles.
   void set_velocity(int tag, std::array<double, 3> v);
 
  private:
   void upload(const SystemSpec& spec);
+  void rebuild_neighbors(const IntView& drop, int ndrop);
+  void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
+  std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
   void check_overlap(double max_ratio) const;
   void report_nonfinite() const;
@@ -85,6 +123,7 @@ class Simulation {
   int nwalls_ = 0;
   double dt_ = 0, dt_rule_ = 0, skin_ = 0, time_ = 0;
   long steps_ = 0, rebuilds_ = 0;
+  int next_tag_ = 0;
   bool friction_ = false, rolling_ = false, moving_ = false;
   double r_max_ = 0;
   ParticleState s_;

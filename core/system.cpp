@@ -35,14 +35,20 @@ void SystemSpec::set_box(std::array<double, 3> lo, std::array<double, 3> hi, std
   }
 }
 
-int SystemSpec::add_particle(const ParticleSpec& p) {
-  const std::string who = "particle " + std::to_string(particles.size()) + ": ";
+void validate_particle(const ParticleSpec& p, const MaterialTable& materials, const std::string& who) {
   if (!std::isfinite(p.radius) || p.radius <= 0)
     throw InputError(who + "radius = " + num(p.radius) + " must be > 0 (m)");
   if (p.material < 0 || p.material >= materials.size())
     throw InputError(who + "material index " + std::to_string(p.material) + " is not defined");
   if (!finite3(p.x) || !finite3(p.v) || !finite3(p.w)) throw InputError(who + "position and velocities must be finite");
   if (p.scene_id < 0) throw InputError(who + "scene_id must be >= 0");
+  if (p.class_id < 0 || p.class_id >= kMaxClasses)
+    throw InputError(who + "class_id = " + std::to_string(p.class_id) + " must be in [0, " +
+                     std::to_string(kMaxClasses) + ")");
+}
+
+int SystemSpec::add_particle(const ParticleSpec& p) {
+  validate_particle(p, materials, "particle " + std::to_string(particles.size()) + ": ");
   particles.push_back(p);
   return static_cast<int>(particles.size()) - 1;
 }

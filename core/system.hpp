@@ -2,6 +2,7 @@
 // The host-side description of a system before it is uploaded: box, materials, particles, walls.
 // Everything is validated when added, so a bad value is reported where it entered.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "core/materials.hpp"
@@ -19,6 +20,13 @@ struct ParticleSpec {
   int class_id = 0;
   int scene_id = 0;
 };
+
+// Particle classes are bits of a wall's or sink's class mask.
+constexpr int kMaxClasses = 32;
+
+// Throws InputError (prefixed with `who`) for a radius <= 0, an unknown material, a class outside
+// [0, kMaxClasses), a negative scene or a non-finite value.
+void validate_particle(const ParticleSpec& p, const MaterialTable& materials, const std::string& who);
 
 struct SystemSpec {
   Box box;

@@ -77,15 +77,20 @@ struct CellSort {
   View<const int*> cell_count;
 };
 
-inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, int np) {
+// Rows flagged in `drop` (non-zero; an empty view drops none) go to one extra bin after the last cell, so
+// the first np − dropped rows of the permutation are the kept particles in cell order.
+inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, int np, const IntView& drop = IntView()) {
   using KeyView = View<int*>;
   KeyView keys(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sievelab::cell_key"), np);
+  const bool any_drop = drop.extent(0) > 0;
+  const int dropped_bin = g.count();
   Kokkos::parallel_for(
       "sievelab::cell_key", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        keys(i) = g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
+        keys(i) = any_drop && drop(i) != 0 ? dropped_bin
+                                           : g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
       });
   Kokkos::BinSort<KeyView, Kokkos::BinOp1D<KeyView>> sorter(
-      keys, Kokkos::BinOp1D<KeyView>(g.count(), 0, g.count()), false);
+      keys, Kokkos::BinOp1D<KeyView>(g.count() + 1, 0, g.count() + 1), false);
   sorter.create_permute_vector();
   return {sorter.get_permute_vector(), sorter.get_bin_offsets(), sorter.get_bin_count()};
 }
@@ -105,11 +110,14 @@ KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 3> copy_row(const V& out, con
     for (size_t d = 0; d < in.extent(2); ++d) out(i, c, d) = in(src, c, d);
 }
 
-// Gathers rows of a per-particle view into the sorted order: out(i) = in(perm(i)).
+// Gathers rows of a per-particle view into the sorted order: out(i) = in(perm(i)), perm.extent(0) rows (a
+// permutation, or its leading part when particles are removed).
 template <class V, class P>
 V permuted(const V& in, const P& perm) {
-  V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, in.label()), in.layout());
   const int np = static_cast<int>(perm.extent(0));
+  auto layout = in.layout();
+  layout.dimension[0] = static_cast<std::size_t>(np);
+  V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, in.label()), layout);
   Kokkos::parallel_for(
       "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np),
       KOKKOS_LAMBDA(int i) { copy_row(out, in, i, static_cast<int>(perm(i))); });

@@ -12,6 +12,7 @@ struct Wall {
   int type = 0;
   int material = 0;
   int scene_id = -1;  // −1: touches particles of every scene
+  unsigned class_mask = ~0u;  // bit c set: touches particles of class c (a bed floor that fines pass through)
   Vec3 p{0, 0, 0};    // plane: a point; rectangle: centre; cylinder: a point on the axis
   Vec3 n{0, 0, 1};    // plane/rectangle: unit normal (particles on the + side of a plane); cylinder: unit axis
   Vec3 u{1, 0, 0}, w{0, 1, 0};  // rectangle: unit in-plane axes
@@ -22,6 +23,9 @@ struct Wall {
   double amplitude = 0, frequency = 0, start_time = 0;
   Vec3 dir{0, 0, 1};
 
+  KOKKOS_INLINE_FUNCTION bool acts_on(int scene, int cls) const {
+    return (scene_id < 0 || scene_id == scene) && ((class_mask >> cls) & 1u) != 0u;
+  }
   KOKKOS_INLINE_FUNCTION double phase(double t) const {
     return 2.0 * 3.14159265358979323846 * frequency * (t - start_time);
   }
@@ -71,7 +75,7 @@ struct WallForceKernel {
   VecView x, v, w, force, torque;
   ScalarView w_inv_norm;
   ScalarView radius, mass;
-  IntView material, scene;
+  IntView material, scene, class_id;
   View<Wall*> walls;
   HistoryView hist;  // (particle, wall)
   View<PairCoeffs**> coeffs;  // (particle material, wall material)
@@ -87,7 +91,7 @@ struct WallForceKernel {
     bool touched = false;
     for (int k = 0; k < nwalls; ++k) {
       const Wall& wall = walls(k);
-      if (wall.scene_id >= 0 && wall.scene_id != scene(i)) continue;
+      if (!wall.acts_on(scene(i), class_id(i))) continue;
       Vec3 n;
       const double delta = wall.overlap(xi, ri, Moving ? time : -1.0, n);
       if (delta <= 0.0) {

@@ -15,11 +15,15 @@ add_executable(sievelab_dem_tests
   dem/test_vibrating_wall.cpp
   dem/test_settled_bed.cpp
   dem/test_input_validation.cpp
+  dem/test_checkpoint.cpp
 )
 target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS dem)
 
+add_subdirectory(scene)
+add_subdirectory(io)
+add_subdirectory(analyses)
 if(TARGET sievelab_ml)
   add_subdirectory(ml)
 endif()

@@ -1,0 +1,149 @@
+// Simulation::save_state / load_state: the whole device state, bit for bit, in row order (not tag order),
+// with the neighbour list and both contact histories, so that a restarted run repeats the steps of the
+// uninterrupted one exactly on a deterministic backend (Serial).
+#include <cstring>
+#include <string>
+
+#include "core/errors.hpp"
+#include "core/io/archive.hpp"
+#include "core/simulation.hpp"
+
+namespace sievelab {
+
+namespace {
+
+// A view's values on the host in logical row-major order (independent of the device layout).
+template <class V>
+auto flatten(const V& v) {
+  using T = std::remove_const_t<typename V::value_type>;
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  std::vector<T> out;
+  out.reserve(h.size());
+  if constexpr (V::rank == 1) {
+    for (std::size_t i = 0; i < h.extent(0); ++i) out.push_back(h(i));
+  } else if constexpr (V::rank == 2) {
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (std::size_t j = 0; j < h.extent(1); ++j) out.push_back(h(i, j));
+  } else {
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (std::size_t j = 0; j < h.extent(1); ++j)
+        for (std::size_t k = 0; k < h.extent(2); ++k) out.push_back(h(i, j, k));
+  }
+  return out;
+}
+
+template <class V>
+std::vector<std::uint64_t> shape_of(const V& v) {
+  std::vector<std::uint64_t> s;
+  for (unsigned r = 0; r < V::rank; ++r) s.push_back(v.extent(r));
+  return s;
+}
+
+template <class V>
+void put_view(ArchiveWriter& w, const std::string& name, const V& v) {
+  w.put(name, flatten(v), shape_of(v));
+}
+
+// Allocates `v` with the stored shape and fills it from the archive.
+template <class V>
+void get_view(const ArchiveReader& r, const std::string& name, V& v) {
+  using T = std::remove_const_t<typename V::value_type>;
+  const auto shape = r.shape(name);
+  if (shape.size() != V::rank) throw InputError("checkpoint: '" + name + "' has the wrong rank");
+  std::vector<T> data;
+  if constexpr (std::is_same<T, double>::value) data = r.doubles(name);
+  else data = r.int32s(name);
+  for (unsigned d = V::rank_dynamic; d < V::rank; ++d)  // static extents ([3]) must match
+    if (shape[d] != v.extent(d)) throw InputError("checkpoint: '" + name + "' has the wrong shape");
+  if constexpr (V::rank_dynamic == 1) v = V(v.label(), shape[0]);
+  else if constexpr (V::rank_dynamic == 2) v = V(v.label(), shape[0], shape[1]);
+  else v = V(v.label(), shape[0], shape[1], shape[2]);
+  if (data.size() != v.size()) throw InputError("checkpoint: '" + name + "' has the wrong size");
+  auto h = Kokkos::create_mirror_view(v);
+  std::size_t n = 0;
+  if constexpr (V::rank == 1) {
+    for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = data[n++];
+  } else if constexpr (V::rank == 2) {
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (std::size_t j = 0; j < h.extent(1); ++j) h(i, j) = data[n++];
+  } else {
+    for (std::size_t i = 0; i < h.extent(0); ++i)
+      for (std::size_t j = 0; j < h.extent(1); ++j)
+        for (std::size_t k = 0; k < h.extent(2); ++k) h(i, j, k) = data[n++];
+  }
+  Kokkos::deep_copy(v, h);
+}
+
+}  // namespace
+
+void Simulation::save_state(ArchiveWriter& w) const {
+  w.put_scalar("sim.np", static_cast<std::int64_t>(np_));
+  w.put_scalar("sim.nwalls", static_cast<std::int64_t>(nwalls_));
+  w.put_scalar("sim.steps", static_cast<std::int64_t>(steps_));
+  w.put_scalar("sim.rebuilds", static_cast<std::int64_t>(rebuilds_));
+  w.put_scalar("sim.next_tag", static_cast<std::int64_t>(next_tag_));
+  w.put_scalar("sim.capacity", static_cast<std::int64_t>(list_.capacity));
+  w.put_scalar("sim.time", time_);
+  w.put_scalar("sim.dt", dt_);
+  w.put_scalar("sim.skin", skin_);
+  w.put_scalar("sim.r_max", r_max_);
+  put_view(w, "sim.x", s_.x);
+  put_view(w, "sim.v", s_.v);
+  put_view(w, "sim.w", s_.w);
+  put_view(w, "sim.force", s_.force);
+  put_view(w, "sim.torque", s_.torque);
+  put_view(w, "sim.x_build", s_.x_build);
+  put_view(w, "sim.radius", s_.radius);
+  put_view(w, "sim.mass", s_.mass);
+  put_view(w, "sim.inv_mass", s_.inv_mass);
+  put_view(w, "sim.inv_inertia", s_.inv_inertia);
+  put_view(w, "sim.w_inv_norm", s_.w_inv_norm);
+  put_view(w, "sim.material", s_.material);
+  put_view(w, "sim.class_id", s_.class_id);
+  put_view(w, "sim.scene_id", s_.scene_id);
+  put_view(w, "sim.tag", s_.tag);
+  put_view(w, "sim.wall_hist", s_.wall_hist);
+  put_view(w, "sim.neigh", list_.neigh);
+  put_view(w, "sim.nnum", list_.nnum);
+  put_view(w, "sim.pair_hist", list_.hist);
+}
+
+void Simulation::load_state(const ArchiveReader& r) {
+  // The simulation was built from the same scene: walls, materials and options must agree.
+  if (r.scalar_int("sim.nwalls") != nwalls_)
+    throw InputError("checkpoint: it has " + std::to_string(r.scalar_int("sim.nwalls")) + " walls, the scene " +
+                     std::to_string(nwalls_));
+  if (r.scalar_double("sim.dt") != dt_ || r.scalar_double("sim.skin") != skin_ || r.scalar_double("sim.r_max") != r_max_)
+    throw InputError("checkpoint: dt, skin or the largest radius differ from the scene's; it belongs to another scene");
+  np_ = static_cast<int>(r.scalar_int("sim.np"));
+  steps_ = r.scalar_int("sim.steps");
+  rebuilds_ = r.scalar_int("sim.rebuilds");
+  next_tag_ = static_cast<int>(r.scalar_int("sim.next_tag"));
+  list_.capacity = static_cast<int>(r.scalar_int("sim.capacity"));
+  time_ = r.scalar_double("sim.time");
+  get_view(r, "sim.x", s_.x);
+  get_view(r, "sim.v", s_.v);
+  get_view(r, "sim.w", s_.w);
+  get_view(r, "sim.force", s_.force);
+  get_view(r, "sim.torque", s_.torque);
+  get_view(r, "sim.x_build", s_.x_build);
+  get_view(r, "sim.radius", s_.radius);
+  get_view(r, "sim.mass", s_.mass);
+  get_view(r, "sim.inv_mass", s_.inv_mass);
+  get_view(r, "sim.inv_inertia", s_.inv_inertia);
+  get_view(r, "sim.w_inv_norm", s_.w_inv_norm);
+  get_view(r, "sim.material", s_.material);
+  get_view(r, "sim.class_id", s_.class_id);
+  get_view(r, "sim.scene_id", s_.scene_id);
+  get_view(r, "sim.tag", s_.tag);
+  get_view(r, "sim.wall_hist", s_.wall_hist);
+  get_view(r, "sim.neigh", list_.neigh);
+  get_view(r, "sim.nnum", list_.nnum);
+  get_view(r, "sim.pair_hist", list_.hist);
+  if (static_cast<int>(s_.x.extent(0)) != np_ || static_cast<int>(list_.neigh.extent(1)) != list_.capacity)
+    throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
+  force_scatter_ = ScatterVec(s_.force);
+  torque_scatter_ = ScatterVec(s_.torque);
+}
+
+}  // namespace sievelab

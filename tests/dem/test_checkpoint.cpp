@@ -1,0 +1,201 @@
+// Particles added and removed during a run, and checkpoints: after add_particles and apply_sinks the
+// contact history of every surviving pair is the one it had; a restart from save_state continues the run
+// exactly (bit for bit on Serial, where the kernels' summation order is fixed).
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/errors.hpp"
+#include "core/io/archive.hpp"
+#include "core/scenes/settle.hpp"
+#include "tests/dem/helpers.hpp"
+
+using namespace sievelab;
+
+namespace {
+
+using PairHistory = std::map<std::pair<int, int>, std::array<double, 3>>;
+
+// Tangential history of every listed pair, keyed by the tags (lower first, sign as stored for i < j).
+PairHistory pair_history(const Simulation& sim) {
+  const auto tags = sim.permutation_tags();
+  auto neigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().neigh);
+  auto nnum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().nnum);
+  auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().hist);
+  PairHistory out;
+  for (int i = 0; i < sim.size(); ++i)
+    for (int s = 0; s < nnum(i); ++s) {
+      const int j = neigh(i, s);
+      std::array<double, 3> h{hist(i, s, 0), hist(i, s, 1), hist(i, s, 2)};
+      int a = tags[i], b = tags[j];
+      if (a > b) {
+        std::swap(a, b);
+        for (auto& c : h) c = -c;
+      }
+      if (h[0] != 0 || h[1] != 0 || h[2] != 0) out[{a, b}] = h;
+    }
+  return out;
+}
+
+SystemSpec vibrated_settle(int n) {
+  SettleParams p;
+  p.n = n;
+  p.side = 0.012;
+  SystemSpec s = settle_scene(p);
+  set_vibration(s.walls[0], 2e-4, 40.0, {0, 0, 1}, 0.02);
+  return s;
+}
+
+bool is_serial() { return std::is_same<ExecSpace, Kokkos::Serial>::value; }
+
+}  // namespace
+
+TEST(DynamicParticles, AddKeepsHistoryAndContinuesTags) {
+  Simulation sim(settle_scene([] { SettleParams p; p.n = 200; p.side = 0.012; return p; }()));
+  sim.step(4000);
+  const PairHistory before = pair_history(sim);
+  ASSERT_GT(before.size(), 50u) << "the settled bed should have sliding contacts with history";
+  ParticleSpec q;
+  q.radius = 1e-3;
+  q.x = {0.006, 0.006, 0.03};
+  std::vector<ParticleSpec> more{q, q};
+  more[1].x = {0.003, 0.003, 0.03};
+  const int first = sim.add_particles(more);
+  EXPECT_EQ(first, 200);
+  EXPECT_EQ(sim.size(), 202);
+  EXPECT_EQ(sim.next_tag(), 202);
+  EXPECT_EQ(pair_history(sim), before);
+  const HostSnapshot h = sim.snapshot();
+  ASSERT_EQ(h.size(), 202u);
+  EXPECT_EQ(h.tag[201], 201);
+  EXPECT_DOUBLE_EQ(h.x[201][2], 0.03);
+  // the new ones fall onto the bed: they interact
+  sim.step(3000);
+  EXPECT_LT(sim.snapshot().x[200][2], 0.03 - 1e-3);
+}
+
+TEST(DynamicParticles, SinkRemovesRecordsAndKeepsTheRest) {
+  SettleParams p;
+  p.n = 200;
+  p.side = 0.012;
+  Simulation sim(settle_scene(p));
+  sim.step(4000);
+  // two extra particles high above the bed; a sink above z = 0.05 takes them
+  ParticleSpec q;
+  q.radius = 1e-3;
+  q.x = {0.006, 0.006, 0.08};
+  q.v = {0, 0, 1.0};
+  std::vector<ParticleSpec> extra{q, q};
+  extra[1].x = {0.002, 0.01, 0.09};
+  sim.add_particles(extra);
+  const PairHistory before = pair_history(sim);
+  Sink above;
+  above.above = 0.05;
+  const auto removed = sim.apply_sinks({Sink{}, above});
+  ASSERT_EQ(removed.size(), 2u);
+  EXPECT_EQ(removed[0].tag, 200);
+  EXPECT_EQ(removed[1].tag, 201);
+  EXPECT_EQ(removed[0].sink, 1);
+  EXPECT_DOUBLE_EQ(removed[1].x[2], 0.09);
+  EXPECT_EQ(sim.size(), 200);
+  EXPECT_EQ(pair_history(sim), before);
+  EXPECT_TRUE(sim.apply_sinks({above}).empty());
+  // tags are not reused
+  EXPECT_EQ(sim.add_particles({q}), 202);
+}
+
+TEST(DynamicParticles, WallsAndSinksSelectClasses) {
+  // A floor that only class 0 feels: a class-1 sphere falls through it into a sink below; class 0 rests.
+  test::Props pr;
+  pr.gamma_n = 0.5;
+  SystemSpec s = test::empty_system(pr, 0.05);
+  s.gravity = {0, 0, -9.81};
+  Wall floor = plane_wall({0, 0, 0}, {0, 0, 1}, 0);
+  floor.class_mask = 1u << 0;
+  s.add_wall(floor);
+  ParticleSpec a = test::sphere(pr, {-0.01, 0, 0.002});
+  ParticleSpec b = test::sphere(pr, {0.01, 0, 0.002});
+  b.class_id = 1;
+  s.add_particle(a);
+  s.add_particle(b);
+  Simulation sim(s);
+  Sink below;
+  below.below = -0.02;
+  below.class_mask = 1u << 1;
+  std::vector<RemovedParticle> gone;
+  for (int k = 0; k < 200 && gone.empty(); ++k) {
+    sim.step(100);
+    gone = sim.apply_sinks({below});
+  }
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0].tag, 1);
+  EXPECT_EQ(gone[0].class_id, 1);
+  EXPECT_LT(gone[0].x[2], -0.02);
+  const HostSnapshot h = sim.snapshot();
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_NEAR(h.x[0][2], pr.radius, 0.05 * pr.radius);  // resting on the floor (overlap below 5 % of r)
+}
+
+TEST(Checkpoint, RestartContinuesExactly) {
+  const SystemSpec spec = vibrated_settle(240);
+  auto run_events = [](Simulation& sim, long from, long to) {
+    // the same insertions and removals at the same steps in both runs
+    for (long k = from; k < to; k += 500) {
+      sim.step(500);
+      if (k + 500 == 3000) {
+        ParticleSpec q;
+        q.radius = 1e-3;
+        q.x = {0.006, 0.006, 0.045};  // above the falling lattice, thrown up into the sink
+        q.v = {0, 0, 3.0};
+        sim.add_particles({q});
+      }
+      Sink high;
+      high.above = 0.05;
+      sim.apply_sinks({high});
+    }
+  };
+  Simulation ref(spec);
+  run_events(ref, 0, 2000);
+  ArchiveWriter w;
+  ref.save_state(w);
+  const std::string bytes = w.bytes();
+  run_events(ref, 2000, 5000);
+
+  Simulation restarted(spec);
+  restarted.load_state(ArchiveReader(bytes, "test checkpoint"));
+  EXPECT_EQ(restarted.steps(), 2000);
+  run_events(restarted, 2000, 5000);
+
+  const HostSnapshot a = ref.snapshot(), b = restarted.snapshot();
+  ASSERT_EQ(a.size(), 240u);  // the thrown particle came and went
+  EXPECT_EQ(ref.next_tag(), 241);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.tag, b.tag);
+  EXPECT_EQ(ref.time(), restarted.time());
+  // Serial: bit for bit. Threads and GPUs sum contact forces in a varying order, so runs drift apart by
+  // round-off that the bed amplifies; 1e-9 m (5e-7 of a diameter) bounds it over 3000 steps.
+  const double tol = is_serial() ? 0.0 : 1e-9;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(a.x[i][c], b.x[i][c], tol) << "particle " << a.tag[i];
+      EXPECT_NEAR(a.v[i][c], b.v[i][c], tol * 1e3) << "particle " << a.tag[i];
+      EXPECT_NEAR(a.w[i][c], b.w[i][c], tol * 1e6) << "particle " << a.tag[i];
+    }
+  if (is_serial()) {
+    EXPECT_EQ(pair_history(ref), pair_history(restarted));
+    EXPECT_EQ(ref.rebuilds(), restarted.rebuilds());
+  }
+}
+
+TEST(Checkpoint, RejectsAnotherScene) {
+  Simulation a(vibrated_settle(100));
+  ArchiveWriter w;
+  a.save_state(w);
+  SettleParams p;
+  p.n = 100;
+  p.side = 0.012;
+  p.diameter = 0.0015;  // different dt rule and cut-off
+  Simulation b(settle_scene(p));
+  EXPECT_THROW(b.load_state(ArchiveReader(w.bytes(), "x")), InputError);
+  EXPECT_THROW(ArchiveReader("not an archive", "file.ckpt"), InputError);
+}
