@@ -1,9 +1,15 @@
 # The `sievelab` command: one executable, one file per subcommand group.
+# The built-in default scene: scenarios/default.toml compiled in as a string.
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.toml SIEVELAB_DEFAULT_SCENE)
+configure_file(builtin_scenes.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/builtin_scenes.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.toml)
+
 add_executable(sievelab
   main.cpp
   run_command.cpp
+  info_command.cpp
 )
-target_include_directories(sievelab PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(sievelab PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sievelab PRIVATE sievelab_core CLI11::CLI11 nlohmann_json::nlohmann_json sievelab_warnings)
 if(TARGET sievelab_ml)  # `sievelab learn ...` (SIEVELAB_ENABLE_ML)
   target_sources(sievelab PRIVATE learn_command.cpp)

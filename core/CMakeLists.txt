@@ -3,12 +3,19 @@ add_library(sievelab_core STATIC
   materials.cpp
   system.cpp
   simulation.cpp
+  simulation_checkpoint.cpp
   analysis.cpp
   scenes/settle.cpp
-  io/atomic_write.cpp
+  run/scene_build.cpp
+  run/percolation_tracker.cpp
+  run/run_directory.cpp
+  run/scene_run.cpp
 )
 target_include_directories(sievelab_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sievelab_core PUBLIC sievelab_kernels PRIVATE sievelab_warnings)
+add_subdirectory(io)
+add_subdirectory(scene)
+add_subdirectory(analyses)
+target_link_libraries(sievelab_core PUBLIC sievelab_kernels sievelab_io sievelab_scene sievelab_analyses PRIVATE sievelab_warnings)
 # CPU builds that run where they are built may use the whole instruction set (FMA) in the DEM kernels,
 # which are instantiated here. PRIVATE on purpose: Eigen's types change layout with -march (AVX-512
 # alignment), so ml/ and everything linking it must keep the default flags.

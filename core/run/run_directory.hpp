@@ -1,0 +1,31 @@
+#pragma once
+// The files of a run directory, written atomically (a killed run leaves none half-written):
+//   summary.json            results, parameters, version, backend, wall time (written when the run ends)
+//   snapshots/snap_<step>.h5  HDF5 snapshots in the H5MD layout, one file per frame
+//   snapshots.xmf           the XDMF sidecar over all frames (ParaView opens it)
+//   observers.csv           time series: t, particles, kinetic energy, removed, passed
+//   removed.csv             every particle a sink took out (time, tag, class, sink, position, velocity)
+//   checkpoint.svl          the state to resume from (while the run is not finished)
+#include <string>
+#include <vector>
+
+#include "core/io/xdmf.hpp"
+#include "core/simulation.hpp"
+
+namespace sievelab {
+
+struct RunPaths {
+  std::string dir;
+  std::string summary() const { return dir + "/summary.json"; }
+  std::string checkpoint() const { return dir + "/checkpoint.svl"; }
+  std::string observers() const { return dir + "/observers.csv"; }
+  std::string removed() const { return dir + "/removed.csv"; }
+  std::string xdmf() const { return dir + "/snapshots.xmf"; }
+  std::string snapshots_dir() const { return dir + "/snapshots"; }
+  std::string snapshot_name(long step) const;  // relative to dir
+};
+
+// Writes snapshots/snap_<step>.h5 of the current state and returns its XDMF entry.
+XdmfFrame write_snapshot(const RunPaths& paths, const Simulation& sim, const std::string& scene_name);
+
+}  // namespace sievelab

@@ -1,0 +1,34 @@
+#pragma once
+// Runs a scene into a run directory (run_directory.hpp): insertions at their times, sinks and observers
+// every observer interval, snapshots, a progress line with ETA, checkpoints on a wall-clock interval and
+// when a stop is requested (Ctrl-C), and resuming from the checkpoint. Restarting continues the run
+// exactly: events happen at fixed step counts, and the checkpoint holds the whole state.
+#include <atomic>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/scene/scene_spec.hpp"
+
+namespace sievelab {
+
+struct RunOptions {
+  std::string out_dir;
+  bool resume = false;
+  bool progress = true;
+  std::string scene_source;  // the scene file, or "built-in:<name>" (recorded in summary.json)
+  long stop_after_steps = 0;  // > 0: stop like Ctrl-C once this many steps are done (tests of restarts)
+};
+
+struct RunOutcome {
+  bool completed = false;
+  nlohmann::json summary;  // when completed
+  long steps = 0;
+  double time = 0;
+};
+
+// Set from a signal handler: the run writes a checkpoint at the next observer sample and returns.
+std::atomic<bool>& stop_requested();
+
+RunOutcome run_scene(const SceneSpec& scene, const RunOptions& options);
+
+}  // namespace sievelab
