@@ -22,6 +22,7 @@ target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest siev
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS dem)
 
 add_subdirectory(scene)
+add_subdirectory(run)
 add_subdirectory(io)
 add_subdirectory(analyses)
 if(TARGET sievelab_ml)

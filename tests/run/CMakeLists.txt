@@ -1,0 +1,12 @@
+# Whole runs of small scenes through the run driver (core/run/): restarts, run-directory rules, summary keys,
+# and the percolation threshold on a reduced static bed.
+add_executable(sievelab_run_tests
+  ${PROJECT_SOURCE_DIR}/tests/kokkos_test_main.cpp
+  test_restart.cpp
+  test_run_directory.cpp
+  test_percolation_threshold.cpp
+)
+target_include_directories(sievelab_run_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sievelab_run_tests PRIVATE SIEVELAB_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_link_libraries(sievelab_run_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
+gtest_discover_tests(sievelab_run_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS run)

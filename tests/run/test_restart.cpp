@@ -1,0 +1,88 @@
+// A run stopped (as by Ctrl-C) and resumed from its checkpoint ends exactly where the uninterrupted run
+// ends: the same particles, bit for bit on Serial, the same observer series and the same results.
+#include <gtest/gtest.h>
+
+#include <Kokkos_Core.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/io/h5md.hpp"
+#include "core/run/scene_run.hpp"
+#include "tests/run/run_test_util.hpp"
+
+using namespace sievelab;
+
+namespace {
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+bool is_serial() { return std::is_same<Kokkos::DefaultExecutionSpace, Kokkos::Serial>::value; }
+}  // namespace
+
+TEST(Restart, ResumedRunEqualsUninterruptedRun) {
+  const SceneSpec scene = test::small_percolation_scene();
+  RunOptions a;
+  a.out_dir = test::scratch_dir("whole");
+  a.progress = false;
+  const RunOutcome whole = run_scene(scene, a);
+  ASSERT_TRUE(whole.completed);
+
+  RunOptions b = a;
+  b.out_dir = test::scratch_dir("parts");
+  b.stop_after_steps = whole.steps / 2;  // stops at the first observer sample after half the steps
+  const RunOutcome first = run_scene(scene, b);
+  ASSERT_FALSE(first.completed);
+  EXPECT_GE(first.steps, whole.steps / 2);
+  EXPECT_LT(first.steps, whole.steps);
+  EXPECT_TRUE(std::filesystem::exists(b.out_dir + "/checkpoint.svl"));
+  EXPECT_FALSE(std::filesystem::exists(b.out_dir + "/summary.json"));
+  b.stop_after_steps = 0;
+  b.resume = true;
+  const RunOutcome second = run_scene(scene, b);
+  ASSERT_TRUE(second.completed);
+  EXPECT_EQ(second.steps, whole.steps);
+  EXPECT_FALSE(std::filesystem::exists(b.out_dir + "/checkpoint.svl"));
+
+  // the last snapshot of both
+  const std::string last = "/snapshots/snap_" + [&] {
+    char s[16];
+    std::snprintf(s, sizeof s, "%010ld", whole.steps);
+    return std::string(s);
+  }() + ".h5";
+  const ParticleFrame fa = read_h5md_frame(a.out_dir + last), fb = read_h5md_frame(b.out_dir + last);
+  ASSERT_EQ(fa.size(), fb.size());
+  ASSERT_GT(fa.size(), 60u);  // the bed and the fines still in it
+  EXPECT_EQ(fa.id, fb.id);
+  const double tol = is_serial() ? 0.0 : 1e-8;  // threads and GPUs sum contacts in varying order
+  for (std::size_t i = 0; i < fa.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(fa.position[i][c], fb.position[i][c], tol);
+      EXPECT_NEAR(fa.velocity[i][c], fb.velocity[i][c], tol * 1e3);
+      EXPECT_NEAR(fa.omega[i][c], fb.omega[i][c], tol * 1e6);
+    }
+  if (is_serial()) {
+    EXPECT_EQ(read_text(a.out_dir + "/observers.csv"), read_text(b.out_dir + "/observers.csv"));
+    EXPECT_EQ(read_text(a.out_dir + "/removed.csv"), read_text(b.out_dir + "/removed.csv"));
+    EXPECT_EQ(whole.summary["vp"], second.summary["vp"]);
+    EXPECT_EQ(whole.summary["n_passed"], second.summary["n_passed"]);
+    EXPECT_EQ(whole.summary["er_cm2_per_s"], second.summary["er_cm2_per_s"]);
+  }
+  EXPECT_EQ(whole.summary["outputs"]["snapshots"], second.summary["outputs"]["snapshots"]);
+}
+
+TEST(Restart, ResumeRefusesAnotherScene) {
+  const SceneSpec scene = test::small_percolation_scene();
+  RunOptions o;
+  o.out_dir = test::scratch_dir("other-scene");
+  o.progress = false;
+  o.stop_after_steps = 1000;
+  ASSERT_FALSE(run_scene(scene, o).completed);
+  o.stop_after_steps = 0;
+  o.resume = true;
+  const SceneSpec changed = test::small_percolation_scene({"walls.floor.vibration.frequency=12.0"});
+  EXPECT_THROW(run_scene(changed, o), InputError);
+}
