@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/materials.hpp"
 
 #include <cmath>
@@ -11,11 +12,7 @@ namespace {
 void require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
 }
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 6); }
 void validate(const PairLaw& l) {
   require(std::isfinite(l.gamma_n) && l.gamma_n >= 0, "damping coefficient gamma_n = " + num(l.gamma_n) + " must be >= 0");
   require(std::isfinite(l.mu_s) && l.mu_s >= 0, "sliding friction mu_s = " + num(l.mu_s) + " must be >= 0");

@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/simulation.hpp"
 
 #include <algorithm>
@@ -16,12 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 6); }
 
 // Launches `kernel` over [0, np) with the tag chosen from three run-time flags (LAMMPS-style dispatch).
 template <class Kernel, template <bool, bool> class Tag>

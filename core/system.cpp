@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/system.hpp"
 
 #include <cmath>
@@ -8,12 +9,7 @@
 namespace sievelab {
 
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 Vec3 to_vec(std::array<double, 3> a) { return {a[0], a[1], a[2]}; }
 Vec3 unit(std::array<double, 3> a, const char* what) {
   const Vec3 v = to_vec(a);

@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/analyses/percolation.hpp"
 
 #include <algorithm>
@@ -15,12 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
 

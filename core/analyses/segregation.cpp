@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/analyses/segregation.hpp"
 
 #include <algorithm>
@@ -13,12 +14,7 @@ namespace sievelab {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 
 void check_class(const std::vector<double>& z, const char* which, const char* who) {
   if (z.empty())

@@ -1,3 +1,4 @@
+#include "core/format_number.hpp"
 #include "core/scene/insertion.hpp"
 
 #include <algorithm>
@@ -19,12 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kGap = 1e-9;  // relative gap kept between spheres: |xi − xj| >= (ri + rj)(1 + kGap)
 const char* const kAxis = "xyz";
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 
 // Millimetres, 4 significant digits (0.0117 m -> "11.7").
 std::string mm(double metres) {

@@ -293,7 +293,8 @@ std::vector<std::pair<std::string, Table>> required_parts(const Table& t, std::s
 
 void read_scene_table(const Table& root, SceneSpec& s) {
   const Table t = to_table(required(root, "scene"));
-  check_keys(t, {"name", "description", "duration", "dt", "force_dt", "skin", "seed", "gravity", "lock_rotation"});
+  check_keys(t, {"name", "description", "duration", "dt", "force_dt", "skin", "seed", "gravity", "lock_rotation",
+                 "max_overlap"});
   const Field name = required(t, "name");
   s.name = to_string(name);
   if (s.name.empty()) fail(name.at, "must not be empty");
@@ -309,6 +310,7 @@ void read_scene_table(const Table& root, SceneSpec& s) {
   }
   s.gravity = numbers_or(t, "gravity", s.gravity);
   s.lock_rotation = bool_or(t, "lock_rotation", false);
+  s.max_overlap = number_or(t, "max_overlap", s.max_overlap, Bound::positive);
 }
 
 void read_periodic(const Field& f, SceneSpec& s) {

@@ -142,6 +142,7 @@ struct SceneSpec {
   std::uint64_t seed = 1;
   std::array<double, 3> gravity{0, 0, -9.81};
   bool lock_rotation = false;
+  double max_overlap = 0.2;  // stop the run when an overlap exceeds this fraction of the smaller diameter
 
   // [domain]: the simulation box and its periodic axes
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/error_message.hpp"
 #include "core/analyses/percolation.hpp"
 #include "core/errors.hpp"
 
@@ -25,16 +26,6 @@ PassRecord pass(int id, double t_enter, double duration, double z_enter, double 
   r.z_enter = z_enter;
   r.z_exit = z_enter - depth;
   return r;
-}
-
-template <class F>
-std::string input_error_message(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 TEST(PercolationVelocity, MeanOfPerParticleVelocitiesOverSqrtGD) {
@@ -70,15 +61,15 @@ TEST(PercolationVelocity, NoPassedParticleGivesZeroCount) {
 }
 
 TEST(PercolationVelocity, BadInputNamesTheValue) {
-  EXPECT_NE(input_error_message([] { percolation_velocity({}, 0.0); }).find("bed_diameter = 0"), std::string::npos);
+  EXPECT_NE(test::error_message([] { percolation_velocity({}, 0.0); }).find("bed_diameter = 0"), std::string::npos);
   EXPECT_THROW(percolation_velocity({}, 0.01, -9.81), InputError);
   PassRecord backwards = pass(42, 1.0, 0.5, 0.1, 0.05);
   backwards.t_exit = 0.9;
-  const std::string m = input_error_message([&] { percolation_velocity({backwards}, 0.01); });
+  const std::string m = test::error_message([&] { percolation_velocity({backwards}, 0.01); });
   EXPECT_NE(m.find("particle id 42"), std::string::npos) << m;
   EXPECT_NE(m.find("t_exit = 0.9"), std::string::npos) << m;
   PassRecord upwards = pass(5, 1.0, 0.5, 0.1, -0.05);
-  EXPECT_NE(input_error_message([&] { percolation_velocity({upwards}, 0.01); }).find("z_exit"), std::string::npos);
+  EXPECT_NE(test::error_message([&] { percolation_velocity({upwards}, 0.01); }).find("z_exit"), std::string::npos);
   PassRecord nan = pass(6, 1.0, 0.5, 0.1, 0.05);
   nan.z_enter = std::nan("");
   EXPECT_THROW(percolation_velocity({nan}, 0.01), InputError);
@@ -123,7 +114,7 @@ TEST(ResidenceTimes, EqualTimesEmptyAndBadBins) {
   const ResidenceTimes none = residence_time_distribution({});
   EXPECT_EQ(none.n, 0);
   EXPECT_TRUE(none.counts.empty());
-  EXPECT_NE(input_error_message([] { residence_time_distribution({}, -1); }).find("bins = -1"), std::string::npos);
+  EXPECT_NE(test::error_message([] { residence_time_distribution({}, -1); }).find("bins = -1"), std::string::npos);
 }
 
 TEST(RadialDispersion, HandComputedFit) {
@@ -187,14 +178,14 @@ TEST(RadialDispersion, RecoversErOfSampledDiffusion) {
 }
 
 TEST(RadialDispersion, BadInput) {
-  EXPECT_NE(input_error_message([] { fit_radial_dispersion({0.1, 0.2}, 5, 0.0); }).find("delta_t = 0"),
+  EXPECT_NE(test::error_message([] { fit_radial_dispersion({0.1, 0.2}, 5, 0.0); }).find("delta_t = 0"),
             std::string::npos);
-  EXPECT_NE(input_error_message([] { fit_radial_dispersion({0.1}, 1, 1.0); }).find("n0 = 1"), std::string::npos);
-  EXPECT_NE(input_error_message([] { fit_radial_dispersion({0.1}, 5, 1.0); }).find("at least 2"), std::string::npos);
-  EXPECT_NE(input_error_message([] { fit_radial_dispersion({0.1, 0.2}, 2, 1.0); }).find("at least 2"),
+  EXPECT_NE(test::error_message([] { fit_radial_dispersion({0.1}, 1, 1.0); }).find("n0 = 1"), std::string::npos);
+  EXPECT_NE(test::error_message([] { fit_radial_dispersion({0.1}, 5, 1.0); }).find("at least 2"), std::string::npos);
+  EXPECT_NE(test::error_message([] { fit_radial_dispersion({0.1, 0.2}, 2, 1.0); }).find("at least 2"),
             std::string::npos);  // n0 = 2: only k = 1
   EXPECT_THROW(fit_radial_dispersion({0.1, 0.2, 0.3}, 2, 1.0), InputError);  // more radii than n0
-  EXPECT_NE(input_error_message([] { fit_radial_dispersion({0.1, -0.2, 0.3}, 9, 1.0); }).find("-0.2"),
+  EXPECT_NE(test::error_message([] { fit_radial_dispersion({0.1, -0.2, 0.3}, 9, 1.0); }).find("-0.2"),
             std::string::npos);
   EXPECT_THROW(horizontal_centroid({}), InputError);
 }
@@ -204,7 +195,7 @@ TEST(VelocityAmplitude, HandComputedValue) {
   //   = 6.2831853 · √0.00119266055 = 6.2831853 · 0.03453492 = 0.216989.
   EXPECT_NEAR(velocity_amplitude_vb(0.1 * 0.0117, 10.0, 0.0117), 0.216989, 1e-6);
   EXPECT_EQ(velocity_amplitude_vb(0.0, 10.0, 0.0117), 0.0);
-  EXPECT_NE(input_error_message([] { velocity_amplitude_vb(-1e-3, 10.0, 0.0117); }).find("amplitude = -0.001"),
+  EXPECT_NE(test::error_message([] { velocity_amplitude_vb(-1e-3, 10.0, 0.0117); }).find("amplitude = -0.001"),
             std::string::npos);
   EXPECT_THROW(velocity_amplitude_vb(1e-3, -1.0, 0.0117), InputError);
   EXPECT_THROW(velocity_amplitude_vb(1e-3, 10.0, 0.0), InputError);
@@ -260,7 +251,7 @@ TEST(PeriodicUnwrapper, ParticlesAppearAndDisappear) {
 }
 
 TEST(PeriodicUnwrapper, BadInput) {
-  EXPECT_NE(input_error_message([] { PeriodicUnwrapper({0, 0, 0}, {1, 0, 1}, {false, true, false}); })
+  EXPECT_NE(test::error_message([] { PeriodicUnwrapper({0, 0, 0}, {1, 0, 1}, {false, true, false}); })
                 .find("periodic axis y"),
             std::string::npos);
   PeriodicUnwrapper ok({0, 0, 0}, {1, 0, 1}, {true, false, false});  // y not periodic: its bounds do not matter

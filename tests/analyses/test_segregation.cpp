@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/error_message.hpp"
 #include "core/analyses/segregation.hpp"
 #include "core/errors.hpp"
 
@@ -67,18 +68,10 @@ TEST(Segregation, PartialSegregationHasAFractionalValue) {
 }
 
 TEST(Segregation, BadInput) {
-  auto message = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "(no InputError)";
-  };
-  EXPECT_NE(message([] { segregation({}, {0.1}, 0.0); }).find("large class has no particles"), std::string::npos);
-  EXPECT_NE(message([] { segregation({0.1}, {}, 0.0); }).find("small class has no particles"), std::string::npos);
-  EXPECT_NE(message([] { segregation_top_bottom({0.1}, {}); }).find("small class"), std::string::npos);
-  EXPECT_NE(message([] { segregation({0.1}, {0.2}, 1.0); }).find("z0 = 1"), std::string::npos);  // below floor
+  EXPECT_NE(test::error_message([] { segregation({}, {0.1}, 0.0); }).find("large class has no particles"), std::string::npos);
+  EXPECT_NE(test::error_message([] { segregation({0.1}, {}, 0.0); }).find("small class has no particles"), std::string::npos);
+  EXPECT_NE(test::error_message([] { segregation_top_bottom({0.1}, {}); }).find("small class"), std::string::npos);
+  EXPECT_NE(test::error_message([] { segregation({0.1}, {0.2}, 1.0); }).find("z0 = 1"), std::string::npos);  // below floor
   EXPECT_THROW(segregation({0.1, std::nan("")}, {0.2}, 0.0), InputError);
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/error_message.hpp"
 #include "core/errors.hpp"
 #include "core/scene/insertion.hpp"
 
@@ -93,16 +94,6 @@ int overlapping_pairs(const std::vector<Vec>& x, const std::vector<double>& r) {
     for (std::size_t q = p + 1; q < idx.size() && x[idx[q]][0] - x[idx[p]][0] < 2 * rmax; ++q)
       if (dist(x[idx[p]], x[idx[q]]) < r[idx[p]] + r[idx[q]]) ++bad;
   return bad;
-}
-
-template <class F>
-std::string input_error_message(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 TEST(Insertion, BoxAllInsideAndNoOverlaps) {
@@ -260,7 +251,7 @@ TEST(Insertion, TooDenseIsAnErrorBeforeTrying) {
   // 5000 particles of 11.7 mm in 0.2 x 0.2 x 0.1718 m³: packing fraction 0.61.
   const DomainBounds d = domain({0, 0, 0}, {0.2, 0.2, 0.5});
   const RegionSpec region = box(0, 0.2, 0, 0.2, 0, 0.17184);
-  const std::string m = input_error_message(
+  const std::string m = test::error_message(
       [&] { generate_positions(region, std::vector<double>(5000, 0.0117 / 2), {}, d, 1); });
   EXPECT_NE(m.find("beds/bed.toml:12: insert.bed.region"), std::string::npos) << m;
   EXPECT_NE(m.find("5000 particles of 11.7 mm need a packing fraction of 0.61"), std::string::npos) << m;
@@ -281,7 +272,7 @@ TEST(Insertion, ExistingSpheresCountAgainstTheFreeVolume) {
   for (const Vec& p : xb) bed.push_back({p, rb});
   const double r = 0.5e-3, v = 4.0 / 3.0 * 3.14159265358979 * r * r * r;
   const int n = static_cast<int>(0.36 * vol / v);
-  const std::string m = input_error_message(
+  const std::string m = test::error_message(
       [&] { generate_positions(region, std::vector<double>(n, r), bed, d, 1); });
   EXPECT_NE(m.find("besides the " + std::to_string(nb) + " particles already in it"), std::string::npos) << m;
   EXPECT_NE(m.find("packing fraction of 0.48"), std::string::npos) << m;
@@ -289,11 +280,11 @@ TEST(Insertion, ExistingSpheresCountAgainstTheFreeVolume) {
 
 TEST(Insertion, ParticleLargerThanTheRegionIsAnError) {
   const DomainBounds d = domain({0, 0, 0}, {0.2, 0.2, 0.5});
-  const std::string m = input_error_message(
+  const std::string m = test::error_message(
       [&] { generate_positions(box(0, 0.2, 0, 0.2, 0, 0.01), {0.005, 0.0117 / 2}, {}, d, 1); });
   EXPECT_NE(m.find("beds/bed.toml:12: insert.bed.region"), std::string::npos) << m;
   EXPECT_NE(m.find("diameter 11.7 mm does not fit the region's height"), std::string::npos) << m;
-  const std::string c = input_error_message(
+  const std::string c = test::error_message(
       [&] { generate_positions(cylinder(0.1, 0.1, 0.005, 0, 0.1), {0.0117 / 2}, {}, d, 1); });
   EXPECT_NE(c.find("insert.bed.region"), std::string::npos) << c;
   EXPECT_NE(c.find("diameter (2 × radius) of 10 mm"), std::string::npos) << c;
@@ -304,7 +295,7 @@ TEST(Insertion, JammedRegionReportsHowManyWerePlaced) {
   const DomainBounds d = domain({0, 0, 0}, {0.02, 0.02, 0.02});
   const double r = 1e-3;
   const int n = static_cast<int>(0.43 * 0.02 * 0.02 * 0.02 / (4.0 / 3.0 * 3.14159265358979 * r * r * r));
-  const std::string m = input_error_message(
+  const std::string m = test::error_message(
       [&] { generate_positions(box(0, 0.02, 0, 0.02, 0, 0.02), std::vector<double>(n, r), {}, d, 1); });
   EXPECT_NE(m.find("beds/bed.toml:12: insert.bed.region: placed "), std::string::npos) << m;
   EXPECT_NE(m.find(" of " + std::to_string(n) + " particles"), std::string::npos) << m;
@@ -314,23 +305,23 @@ TEST(Insertion, JammedRegionReportsHowManyWerePlaced) {
 TEST(Insertion, RegionOutsideTheDomainOrMalformedIsAnError) {
   const DomainBounds d = domain({0, 0, 0}, {0.1, 0.1, 0.1});
   const std::vector<double> r(10, 1e-3);
-  std::string m = input_error_message([&] { generate_positions(box(0, 0.2, 0, 0.1, 0, 0.1), r, {}, d, 1); });
+  std::string m = test::error_message([&] { generate_positions(box(0, 0.2, 0, 0.1, 0, 0.1), r, {}, d, 1); });
   EXPECT_NE(m.find("insert.bed.region: x_lo = 0, x_hi = 0.2"), std::string::npos) << m;
   EXPECT_NE(m.find("inside the domain"), std::string::npos) << m;
-  m = input_error_message([&] { generate_positions(cylinder(0.095, 0.05, 0.01, 0, 0.1), r, {}, d, 1); });
+  m = test::error_message([&] { generate_positions(cylinder(0.095, 0.05, 0.01, 0, 0.1), r, {}, d, 1); });
   EXPECT_NE(m.find("cx = 0.095"), std::string::npos) << m;
   RegionSpec high = box(0, 0.1, 0, 0.1, 0.0, 0.05);
   high.above_top = true;
-  m = input_error_message([&] { generate_positions(high, r, {}, d, 1, 0.08); });
+  m = test::error_message([&] { generate_positions(high, r, {}, d, 1, 0.08); });
   EXPECT_NE(m.find("above the top of the particles present"), std::string::npos) << m;
   RegionSpec bad = box(0, 0.1, 0, 0.1, 0, 0.1);
   bad.shape = "sphere";
-  EXPECT_NE(input_error_message([&] { generate_positions(bad, r, {}, d, 1); }).find("shape = \"sphere\""),
+  EXPECT_NE(test::error_message([&] { generate_positions(bad, r, {}, d, 1); }).find("shape = \"sphere\""),
             std::string::npos);
-  EXPECT_NE(input_error_message([&] { generate_positions(box(0, 0.1, 0, 0.1, 0.05, 0.02), r, {}, d, 1); })
+  EXPECT_NE(test::error_message([&] { generate_positions(box(0, 0.1, 0, 0.1, 0.05, 0.02), r, {}, d, 1); })
                 .find("z_hi = 0.02 must be above z_lo = 0.05"),
             std::string::npos);
-  EXPECT_NE(input_error_message([&] { generate_positions(box(0, 0.1, 0, 0.1, 0, 0.1), {1e-3, -1e-3}, {}, d, 1); })
+  EXPECT_NE(test::error_message([&] { generate_positions(box(0, 0.1, 0, 0.1, 0, 0.1), {1e-3, -1e-3}, {}, d, 1); })
                 .find("particle 1 has radius -0.001"),
             std::string::npos);
   EXPECT_TRUE(generate_positions(box(0, 0.1, 0, 0.1, 0, 0.1), {}, {}, d, 1).empty());

@@ -238,6 +238,12 @@ TEST(SceneDefaults, OptionalTablesAndKeys) {
   EXPECT_FALSE(s.segregation.enabled);
   EXPECT_TRUE(s.walls.empty());
   EXPECT_EQ(s.file, "inline.toml");
+  EXPECT_DOUBLE_EQ(s.max_overlap, 0.2);
+}
+
+TEST(SceneDefaults, MaxOverlapIsSetAndChecked) {
+  EXPECT_DOUBLE_EQ(parse_scene(kMinimal, "inline.toml", {"scene.max_overlap=0.4"}).max_overlap, 0.4);
+  EXPECT_THAT(parse_error(kMinimal, {"scene.max_overlap=-0.1"}), HasSubstr("scene.max_overlap"));
 }
 
 // ---------------------------------------------------------------------------------------------------
