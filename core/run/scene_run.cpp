@@ -201,6 +201,10 @@ RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
     if (perc) perc->restore(nlohmann::json::parse(r.string("percolation")));
     if (opt.progress) std::cerr << "sievelab run: resuming at t = " << sim.time() << " s (step " << sim.steps() << ")\n";
   } else {
+    // Later insertions are tried once now, into an empty domain, so that particles that cannot fit their
+    // region are reported before the run rather than when their time comes.
+    for (std::size_t k = 0; k < scene.inserts.size(); ++k)
+      if (insert_step[k] > 0) insertion_particles(scene, static_cast<int>(k), HostSnapshot{});
     insert_due();
     snapshot();
   }

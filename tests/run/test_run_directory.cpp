@@ -82,3 +82,18 @@ TEST(RunDirectory, ImpossibleInsertionNamesTheScene) {
   }
   EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
 }
+
+TEST(RunDirectory, LateInsertionThatCannotFitFailsAtTheStart) {
+  // the fines come at 0.12 s; 20000 of them cannot fit their region: reported before the first step
+  const SceneSpec scene = test::small_percolation_scene({"classes.fines.count=20000"});
+  RunOptions o;
+  o.out_dir = test::scratch_dir("impossible-late");
+  o.progress = false;
+  try {
+    run_scene(scene, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("insert.fines.region"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(o.out_dir + "/snapshots.xmf"));  // not one step was run
+}
