@@ -59,6 +59,39 @@ double reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m) {
   return out;
 }
 
+// Copies rows [0, n) of `t` into rows [first_row, first_row + n) of `d`, zeroing their forces and wall
+// history (a free function: CUDA lambdas cannot live in private member functions).
+void copy_rows(const ParticleState& d, const ParticleState& t, int first_row, int n) {
+  Kokkos::parallel_for(
+      "sievelab::set_particle_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        const int r = first_row + i;
+        copy_row(d.x, t.x, r, i);
+        copy_row(d.x_build, t.x, r, i);
+        copy_row(d.v, t.v, r, i);
+        copy_row(d.w, t.w, r, i);
+        copy_row(d.radius, t.radius, r, i);
+        copy_row(d.mass, t.mass, r, i);
+        copy_row(d.inv_mass, t.inv_mass, r, i);
+        copy_row(d.inv_inertia, t.inv_inertia, r, i);
+        copy_row(d.w_inv_norm, t.w_inv_norm, r, i);
+        copy_row(d.material, t.material, r, i);
+        copy_row(d.class_id, t.class_id, r, i);
+        copy_row(d.scene_id, t.scene_id, r, i);
+        copy_row(d.tag, t.tag, r, i);
+        for (int a = 0; a < 3; ++a) d.force(r, a) = d.torque(r, a) = 0.0;
+        for (std::size_t k = 0; k < d.wall_hist.extent(1); ++k)
+          for (int a = 0; a < 3; ++a) d.wall_hist(r, k, a) = 0.0;
+      });
+}
+
+// Wraps periodic coordinates into the box.
+void wrap_positions(const Box& box, const VecView& x, int np) {
+  Kokkos::parallel_for(
+      "sievelab::wrap", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        for (int a = 0; a < 3; ++a) x(i, a) = box.wrap(a, x(i, a));
+      });
+}
+
 }  // namespace
 
 double time_step_rule(const SystemSpec& spec) {
@@ -216,27 +249,7 @@ void Simulation::set_particle_rows(const std::vector<ParticleSpec>& particles, i
   Kokkos::deep_copy(t.class_id, hc);
   Kokkos::deep_copy(t.scene_id, hs);
   Kokkos::deep_copy(t.tag, ht);
-  ParticleState d = s_;
-  Kokkos::parallel_for(
-      "sievelab::set_particle_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
-        const int r = first_row + i;
-        copy_row(d.x, t.x, r, i);
-        copy_row(d.x_build, t.x, r, i);
-        copy_row(d.v, t.v, r, i);
-        copy_row(d.w, t.w, r, i);
-        copy_row(d.radius, t.radius, r, i);
-        copy_row(d.mass, t.mass, r, i);
-        copy_row(d.inv_mass, t.inv_mass, r, i);
-        copy_row(d.inv_inertia, t.inv_inertia, r, i);
-        copy_row(d.w_inv_norm, t.w_inv_norm, r, i);
-        copy_row(d.material, t.material, r, i);
-        copy_row(d.class_id, t.class_id, r, i);
-        copy_row(d.scene_id, t.scene_id, r, i);
-        copy_row(d.tag, t.tag, r, i);
-        for (int a = 0; a < 3; ++a) d.force(r, a) = d.torque(r, a) = 0.0;
-        for (std::size_t k = 0; k < d.wall_hist.extent(1); ++k)
-          for (int a = 0; a < 3; ++a) d.wall_hist(r, k, a) = 0.0;
-      });
+  copy_rows(s_, t, first_row, n);
 }
 
 int Simulation::add_particles(const std::vector<ParticleSpec>& particles) {
@@ -336,12 +349,7 @@ void Simulation::rebuild_neighbors() { rebuild_neighbors(IntView(), 0); }
 void Simulation::rebuild_neighbors(const IntView& drop, int ndrop) {
   // 1. wrap periodic coordinates, 2. sort by cell (dropped rows last, then cut off), 3. build the half
   // list, 4. carry the history over.
-  const Box box = box_;
-  auto x = s_.x;
-  Kokkos::parallel_for(
-      "sievelab::wrap", Kokkos::RangePolicy<ExecSpace>(0, np_), KOKKOS_LAMBDA(int i) {
-        for (int a = 0; a < 3; ++a) x(i, a) = box.wrap(a, x(i, a));
-      });
+  wrap_positions(box_, s_.x, np_);
   const double cutoff = 2.0 * r_max_ + skin_;
   const CellGrid grid = make_cell_grid(box_, s_.x, np_, cutoff);
   CellSort sorted = sort_by_cell(grid, s_.x, np_, drop);
