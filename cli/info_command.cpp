@@ -70,6 +70,11 @@ int info(const std::string& dir) {
     std::cout << dir << ": interrupted run, checkpoint at t = " << r.scalar_double("sim.time") << " s (step "
               << r.scalar_int("sim.steps") << ", " << r.scalar_int("sim.np") << " particles); continue it with "
               << "sievelab run <scene> --out " << dir << " --resume\n";
+  } else if (fs::exists(dir + "/error.json")) {
+    std::ifstream in(dir + "/error.json");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    std::cout << dir << ": run of scene '" << j.value("scene", "?") << "' stopped with an error:\n  "
+              << j.value("error", "(unreadable error.json)") << "\n";
   } else {
     throw InputError(dir + ": neither summary.json nor checkpoint.svl; not a sievelab run directory");
   }
@@ -79,7 +84,7 @@ int info(const std::string& dir) {
       if (e.path().extension() == ".h5") ++snaps;
   std::cout << "  files: " << snaps << " HDF5 snapshots in snapshots/ (H5MD)";
   if (fs::exists(dir + "/snapshots.xmf")) std::cout << ", snapshots.xmf (open in ParaView)";
-  for (const char* f : {"observers.csv", "removed.csv"})
+  for (const char* f : {"observers.csv", "removed.csv", "percolation_passes.csv", "percolation_dispersion.csv"})
     if (fs::exists(dir + "/" + f)) std::cout << ", " << f;
   std::cout << "\n";
   return 0;

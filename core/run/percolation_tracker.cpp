@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/format_number.hpp"
 
 namespace sievelab {
 
@@ -128,6 +129,29 @@ nlohmann::json PercolationTracker::results(double t_end) const {
     j["er_note"] = "not measured: the run ended before release + er_delta_t (" + std::to_string(t_end) + " s)";
   }
   return j;
+}
+
+std::string PercolationTracker::passes_csv() const {
+  std::string o = "# percolating particles that passed the bed; v_p,i = (z_enter - z_exit)/(t_exit - t_enter) (Eq. 3.6)\n"
+                  "tag,t_enter_s,t_exit_s,z_enter_m,z_exit_m,v_p_m_per_s\n";
+  for (const auto& r : records_)
+    o += std::to_string(r.id) + ',' + format_number(r.t_enter) + ',' + format_number(r.t_exit) + ',' +
+         format_number(r.z_enter) + ',' + format_number(r.z_exit) + ',' +
+         format_number((r.z_enter - r.z_exit) / (r.t_exit - r.t_enter)) + '\n';
+  return o;
+}
+
+std::string PercolationTracker::dispersion_csv() const {
+  // Eq. 3.7: r² = 4·Er·Δt·ln(N0/(N0 − N)), N the fines within r at Δt after release (sorted radii)
+  std::string o = "# radial dispersion at dt = " + format_number(er_delta_t_) + " s after release, N0 = " +
+                  std::to_string(n0_) + " (Eq. 3.7)\nN,r_m,ln_N0_over_N0_minus_N,r2_m2\n";
+  std::vector<double> r = er_radii_;
+  std::sort(r.begin(), r.end());
+  for (std::size_t k = 1; k <= r.size() && static_cast<int>(k) < n0_; ++k)
+    o += std::to_string(k) + ',' + format_number(r[k - 1]) + ',' +
+         format_number(std::log(static_cast<double>(n0_) / (n0_ - static_cast<double>(k)))) + ',' +
+         format_number(r[k - 1] * r[k - 1]) + '\n';
+  return o;
 }
 
 nlohmann::json PercolationTracker::state() const {

@@ -32,6 +32,10 @@ class PercolationTracker {
   nlohmann::json results(double t_end) const;
   const std::vector<PassRecord>& records() const { return records_; }
 
+  // The passes (tag, t_enter, t_exit, z_enter, z_exit, v_p,i) and the points of the Er fit, as CSV text.
+  std::string passes_csv() const;
+  std::string dispersion_csv() const;
+
   nlohmann::json state() const;            // checkpoints
   void restore(const nlohmann::json& j);
 

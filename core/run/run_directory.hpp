@@ -5,7 +5,10 @@
 //   snapshots.xmf           the XDMF sidecar over all frames (ParaView opens it)
 //   observers.csv           time series: t, particles, kinetic energy, removed, passed
 //   removed.csv             every particle a sink took out (time, tag, class, sink, position, velocity)
+//   percolation_passes.csv  percolation scenes: every fine that passed (entry and exit times, v_p,i)
+//   percolation_dispersion.csv  the points of the Er fit (Eq. 3.7): r, ln(N0/(N0 − N)), r²
 //   checkpoint.svl          the state to resume from (while the run is not finished)
+//   error.json              why a run stopped with an error (the message, the time); no summary.json then
 #include <string>
 #include <vector>
 
@@ -20,6 +23,9 @@ struct RunPaths {
   std::string checkpoint() const { return dir + "/checkpoint.svl"; }
   std::string observers() const { return dir + "/observers.csv"; }
   std::string removed() const { return dir + "/removed.csv"; }
+  std::string passes() const { return dir + "/percolation_passes.csv"; }
+  std::string dispersion() const { return dir + "/percolation_dispersion.csv"; }
+  std::string error() const { return dir + "/error.json"; }
   std::string xdmf() const { return dir + "/snapshots.xmf"; }
   std::string snapshots_dir() const { return dir + "/snapshots"; }
   std::string snapshot_name(long step) const;  // relative to dir

@@ -95,7 +95,11 @@ std::string csv_number(double v) {
   return s.str();
 }
 
-void write_series(const RunPaths& p, const DriverState& st) {
+void write_series(const RunPaths& p, const DriverState& st, const PercolationTracker* perc) {
+  if (perc) {
+    write_file_atomic(p.passes(), perc->passes_csv());
+    write_file_atomic(p.dispersion(), perc->dispersion_csv());
+  }
   std::ostringstream o;
   o << "# observer samples; units: s, -, J, -, -\nt_s,particles,kinetic_energy_J,removed_total,percolated_total\n";
   for (const auto& r : st.series)
@@ -137,11 +141,7 @@ const WallSpec* bed_vibration(const SceneSpec& s) {
   return nullptr;
 }
 
-}  // namespace
-
-RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
-  const RunPaths paths{opt.out_dir};
-  check_run_directory(paths, opt.resume);
+RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunPaths& paths) {
   const auto t_start = Clock::now();
 
   const BuiltScene built = build_scene(scene);
@@ -188,7 +188,7 @@ RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
     w.put_string("scene", scene.resolved_json);
     if (perc) w.put_string("percolation", perc->state().dump());
     write_file_atomic(paths.checkpoint(), w.bytes());
-    write_series(paths, st);
+    write_series(paths, st, perc ? &*perc : nullptr);
   };
 
   if (opt.resume) {
@@ -251,7 +251,7 @@ RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
   }
   Kokkos::fence();
   snapshot();
-  write_series(paths, st);
+  write_series(paths, st, perc ? &*perc : nullptr);
   const double wall = st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
 
   nlohmann::json j;
@@ -310,6 +310,26 @@ RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
   out.steps = sim.steps();
   out.time = sim.time();
   return out;
+}
+
+}  // namespace
+
+RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
+  const RunPaths paths{opt.out_dir};
+  check_run_directory(paths, opt.resume);
+  fs::remove(paths.error());
+  try {
+    return run_checked(scene, opt, paths);
+  } catch (const std::exception& e) {
+    // a sweep over thousands of runs needs to know which failed and why
+    nlohmann::json j;
+    j["error"] = e.what();
+    j["kind"] = dynamic_cast<const InputError*>(&e) ? "input" : "simulation";
+    j["scene"] = scene.name;
+    j["scene_file"] = opt.scene_source;
+    write_file_atomic(paths.error(), j.dump(2) + "\n");
+    throw;
+  }
 }
 
 }  // namespace sievelab

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
 #include "core/io/h5md.hpp"
@@ -38,6 +40,18 @@ TEST(RunDirectory, SummaryKeysAndFiles) {
   EXPECT_TRUE(fs::exists(o.out_dir + "/summary.json"));
   EXPECT_TRUE(fs::exists(o.out_dir + "/snapshots.xmf"));
   EXPECT_TRUE(fs::exists(o.out_dir + "/observers.csv"));
+  // one line per passed fine (after two comment/header lines), v_p,i > 0
+  {
+    std::ifstream in(o.out_dir + "/percolation_passes.csv");
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#' && line.rfind("tag", 0) != 0) {
+        ++rows;
+        EXPECT_GT(std::stod(line.substr(line.rfind(',') + 1)), 0.0) << line;
+      }
+    EXPECT_EQ(rows, j["n_passed"].get<int>());
+  }
   const int frames = j["outputs"]["snapshots"];
   EXPECT_EQ(frames, 7);  // t = 0 and every 0.05 s to 0.3 s
   int h5 = 0;
@@ -96,4 +110,9 @@ TEST(RunDirectory, LateInsertionThatCannotFitFailsAtTheStart) {
     EXPECT_NE(std::string(e.what()).find("insert.fines.region"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(o.out_dir + "/snapshots.xmf"));  // not one step was run
+  // the reason is kept for whoever looks at the directory later (sweeps of many runs)
+  std::ifstream in(o.out_dir + "/error.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_NE(j["error"].get<std::string>().find("insert.fines.region"), std::string::npos);
+  EXPECT_EQ(j["kind"], "input");
 }
