@@ -9,8 +9,9 @@ set -uo pipefail
 JOBFILE=$1
 JOBS=${2:-$(nproc)}
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-BIN=${SIEVELAB_BIN:-$ROOT/build-dev/cli/sievelab}  # SIEVELAB_BIN=build/cli/sievelab on the build machine
-[ -d "$ROOT/build-dev/libs" ] && export LD_LIBRARY_PATH="$ROOT/build-dev/libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+BIN=$(realpath "${SIEVELAB_BIN:-$ROOT/build-dev/cli/sievelab}")  # SIEVELAB_BIN=build/cli/sievelab here
+LIBS=$(dirname "$(dirname "$BIN")")/libs   # scripts/device/pack.sh puts the libraries beside the build
+[ -d "$LIBS" ] && export LD_LIBRARY_PATH="$LIBS${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 mkdir -p "$ROOT/runs"
 run_one() {
   local name=$1 scene=$2
