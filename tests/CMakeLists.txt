@@ -21,6 +21,8 @@ target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS dem)
 
+configure_file(common/source_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tests/common/source_paths.hpp @ONLY)
+set(SIEVELAB_TEST_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_subdirectory(scene)
 add_subdirectory(run)
 add_subdirectory(io)

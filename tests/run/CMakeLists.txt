@@ -7,6 +7,6 @@ add_executable(sievelab_run_tests
   test_percolation_threshold.cpp
 )
 target_include_directories(sievelab_run_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(sievelab_run_tests PRIVATE SIEVELAB_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_include_directories(sievelab_run_tests PRIVATE ${SIEVELAB_TEST_GENERATED_INCLUDE})
 target_link_libraries(sievelab_run_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
 gtest_discover_tests(sievelab_run_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS run)

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/source_paths.hpp"
 #include "core/scene/scene_file.hpp"
 
 namespace sievelab::test {

@@ -12,6 +12,7 @@
 
 #include <cstdio>
 
+#include "tests/common/source_paths.hpp"
 #include "core/run/scene_run.hpp"
 #include "tests/run/run_test_util.hpp"
 

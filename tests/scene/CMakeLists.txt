@@ -1,5 +1,5 @@
 add_executable(sievelab_scene_tests test_scene_file.cpp test_insertion.cpp)
 target_include_directories(sievelab_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(sievelab_scene_tests PRIVATE SIEVELAB_SCENE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(sievelab_scene_tests PRIVATE ${SIEVELAB_TEST_GENERATED_INCLUDE})
 target_link_libraries(sievelab_scene_tests PRIVATE sievelab_scene GTest::gtest_main sievelab_warnings)
 gtest_discover_tests(sievelab_scene_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS scene)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/source_paths.hpp"
 #include "core/errors.hpp"
 #include "core/scene/scene_file.hpp"
 
