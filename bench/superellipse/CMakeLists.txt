@@ -2,6 +2,6 @@
 foreach(name table_accuracy speed_accuracy solver_robustness)
   add_executable(superellipse_${name} ${name}.cpp)
   target_include_directories(superellipse_${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(superellipse_${name} PRIVATE sievelab_superellipse nlohmann_json::nlohmann_json sievelab_warnings)
+  target_link_libraries(superellipse_${name} PRIVATE sievelab_superellipse sievelab_io nlohmann_json::nlohmann_json sievelab_warnings)
 endforeach()
 target_include_directories(superellipse_solver_robustness PRIVATE ${PROJECT_SOURCE_DIR}/tests/superellipse)

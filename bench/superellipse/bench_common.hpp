@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "bench/common/machine_info.hpp"
+#include "core/io/atomic_write.hpp"
 
 namespace sievelab::bench {
 
@@ -21,15 +22,5 @@ inline std::string command_line(int argc, char** argv) {
   return s;
 }
 
-inline void write_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
-    out << text;
-    if (!out) throw std::runtime_error(tmp + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename from " + tmp);
-}
 
 }  // namespace sievelab::bench

@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
       {"mean_support_evaluations_per_pair", static_cast<double>(evaluations) / npairs},
       {"seconds", seconds},
       {"failure_examples", failure_examples}};
-  sievelab::bench::write_atomic(prefix + ".json", out.dump(1) + "\n");
+  sievelab::write_file_atomic(prefix + ".json", out.dump(1) + "\n");
   std::cout << out.dump(1) << "\n";
   return 0;
 }

@@ -188,8 +188,8 @@ int main(int argc, char** argv) {
       {"units", "time in ns per contact (geometry only: d_n, normal, contact point); errors in D and degrees"},
       {"checksum", sink},
       {"rows", rows}};
-  sievelab::bench::write_atomic(prefix + ".json", out.dump(1) + "\n");
-  sievelab::bench::write_atomic(prefix + ".csv", csv.str());
+  sievelab::write_file_atomic(prefix + ".json", out.dump(1) + "\n");
+  sievelab::write_file_atomic(prefix + ".csv", csv.str());
   std::cout << out.dump(1) << "\n";
   return 0;
 }

@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
                               {"grid", 360},
                               {"units", "h_max errors in D (circumscribed diameter); normal errors in degrees"},
                               {"rows", rows}};
-  sievelab::bench::write_atomic(prefix + ".json", out.dump(1) + "\n");
-  sievelab::bench::write_atomic(prefix + ".csv", csv.str());
+  sievelab::write_file_atomic(prefix + ".json", out.dump(1) + "\n");
+  sievelab::write_file_atomic(prefix + ".csv", csv.str());
   std::cout << out.dump(1) << "\n";
   return 0;
 }

@@ -1,16 +1,13 @@
 #include "core/io/h5md.hpp"
 
 #include "core/errors.hpp"
+#include "core/io/atomic_write.hpp"
 #include "core/io/hdf5_util.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace sievelab {
 namespace {
@@ -246,20 +243,16 @@ ParticleFrame read_file(const std::string& path) {
 void write_h5md_frame(const std::string& path, const ParticleFrame& frame, const H5mdMeta& meta) {
   check_lengths(frame);
   const hdf5::QuietErrors quiet;
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   try {
-    write_file(tmp, frame, meta);
-  } catch (const hdf5::Error& e) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write H5MD file '" + path + "' (via '" + tmp + "'): " + e.what());
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write H5MD file '" + path + "': renaming '" + tmp + "' onto it failed: " + reason);
+    write_path_atomic(path, [&](const std::string& tmp) {
+      try {
+        write_file(tmp, frame, meta);
+      } catch (const hdf5::Error& e) {
+        throw std::runtime_error("writing '" + tmp + "' failed: " + std::string(e.what()));
+      }
+    });
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write H5MD file '" + path + "': " + e.what());
   }
 }
 

@@ -13,4 +13,4 @@ add_library(sievelab_superellipse
 target_include_directories(sievelab_superellipse PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_superellipse
   PUBLIC sievelab_kernels nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::FFTW3 sievelab_warnings)
+  PRIVATE PkgConfig::FFTW3 sievelab_io sievelab_warnings)

@@ -1,5 +1,7 @@
 #include "core/superellipse/table_file.hpp"
 
+#include "core/io/atomic_write.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -90,19 +92,7 @@ void save_fourier_table(const FourierTableModel& m, const std::string& path) {
         {"n1y", series_json(m.n1y)},
         {"c0x", series_json(m.c0x)},
         {"c0y", series_json(m.c0y)}}}};
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
-    out << j.dump(1) << "\n";
-    if (!out) throw std::runtime_error(tmp + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(path + ": cannot rename from " + tmp + ": " + ec.message());
-  }
+  write_file_atomic(path, j.dump(1) + "\n");
 }
 
 FourierTableModel load_fourier_table(const std::string& path) {

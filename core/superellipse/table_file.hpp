@@ -10,7 +10,7 @@ namespace sievelab::superellipse {
 inline constexpr const char* kTableFormat = "sievelab-superellipse-fourier-table";
 inline constexpr int kTableFormatVersion = 1;
 
-// Writes to "<path>.tmp" in the same directory, then renames. Throws std::runtime_error on I/O failure.
+// Written atomically (core/io/atomic_write.hpp). Throws std::runtime_error on I/O failure.
 void save_fourier_table(const FourierTableModel& model, const std::string& path);
 
 // Reads and validates a table file; errors name the file and the offending key.

@@ -38,7 +38,8 @@ TEST(TableFile, RoundTripKeepsEveryTerm) {
   const se::FourierTableModel m = small_model();
   const std::string path = (dir / "t.json").string();
   se::save_fourier_table(m, path);
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  for (const auto& e : fs::directory_iterator(dir))  // no temporary file left beside it
+    EXPECT_EQ(e.path().filename(), "t.json") << e.path();
   const se::FourierTableModel back = se::load_fourier_table(path);
   EXPECT_EQ(back.n, 24);
   EXPECT_DOUBLE_EQ(back.lambda, 0.02);
