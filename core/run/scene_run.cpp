@@ -10,6 +10,7 @@
 #include "core/analyses/percolation.hpp"
 #include "core/analyses/segregation.hpp"
 #include "core/errors.hpp"
+#include "core/format_number.hpp"
 #include "core/io/archive.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/progress.hpp"
@@ -88,13 +89,6 @@ struct DriverState {
   }
 };
 
-std::string csv_number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 void write_series(const RunPaths& p, const DriverState& st, const PercolationTracker* perc) {
   if (perc) {
     write_file_atomic(p.passes(), perc->passes_csv());
@@ -103,16 +97,16 @@ void write_series(const RunPaths& p, const DriverState& st, const PercolationTra
   std::ostringstream o;
   o << "# observer samples; units: s, -, J, -, -\nt_s,particles,kinetic_energy_J,removed_total,percolated_total\n";
   for (const auto& r : st.series)
-    o << csv_number(r.t) << ',' << r.particles << ',' << csv_number(r.kinetic_energy) << ',' << r.removed << ','
+    o << format_number(r.t) << ',' << r.particles << ',' << format_number(r.kinetic_energy) << ',' << r.removed << ','
       << r.passed << '\n';
   write_file_atomic(p.observers(), o.str());
   std::ostringstream q;
   q << "# particles removed by sinks; units: s, -, -, -, m, m, m, m, m/s, m/s, m/s\n"
        "t_s,tag,class_id,sink,radius_m,x_m,y_m,z_m,vx_m_per_s,vy_m_per_s,vz_m_per_s\n";
   for (const auto& r : st.removed)
-    q << csv_number(r.time) << ',' << r.tag << ',' << r.class_id << ',' << r.sink << ',' << csv_number(r.radius) << ','
-      << csv_number(r.x[0]) << ',' << csv_number(r.x[1]) << ',' << csv_number(r.x[2]) << ',' << csv_number(r.v[0])
-      << ',' << csv_number(r.v[1]) << ',' << csv_number(r.v[2]) << '\n';
+    q << format_number(r.time) << ',' << r.tag << ',' << r.class_id << ',' << r.sink << ',' << format_number(r.radius) << ','
+      << format_number(r.x[0]) << ',' << format_number(r.x[1]) << ',' << format_number(r.x[2]) << ',' << format_number(r.v[0])
+      << ',' << format_number(r.v[1]) << ',' << format_number(r.v[2]) << '\n';
   write_file_atomic(p.removed(), q.str());
 }
 

@@ -36,13 +36,11 @@ std::string fixed2(double v) {
   return s.str();
 }
 
-// "file:line: key", as SourceRef::str() will give (that one belongs to scene_spec.cpp).
-std::string where_str(const SourceRef& w) {
-  std::string s = w.file.empty() ? std::string("<scene>") : w.file;
-  if (w.line > 0) s += ":" + std::to_string(w.line);
-  s += ": ";
-  s += w.key.empty() ? std::string("region") : w.key;
-  return s;
+// "file:line: key" of the region (SourceRef::str), naming a region built without a source "<scene>: region".
+std::string where_str(SourceRef w) {
+  if (w.file.empty()) w.file = "<scene>";
+  if (w.key.empty()) w.key = "region";
+  return w.str();
 }
 
 double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }

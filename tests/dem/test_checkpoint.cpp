@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "tests/common/backend.hpp"
 #include "core/errors.hpp"
 #include "core/io/archive.hpp"
 #include "core/scenes/settle.hpp"
@@ -46,7 +47,6 @@ SystemSpec vibrated_settle(int n) {
   return s;
 }
 
-bool is_serial() { return std::is_same<ExecSpace, Kokkos::Serial>::value; }
 
 }  // namespace
 
@@ -174,14 +174,14 @@ TEST(Checkpoint, RestartContinuesExactly) {
   EXPECT_EQ(ref.time(), restarted.time());
   // Serial: bit for bit. Threads and GPUs sum contact forces in a varying order, so runs drift apart by
   // round-off that the bed amplifies; 1e-9 m (5e-7 of a diameter) bounds it over 3000 steps.
-  const double tol = is_serial() ? 0.0 : 1e-9;
+  const double tol = test::is_serial() ? 0.0 : 1e-9;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(a.x[i][c], b.x[i][c], tol) << "particle " << a.tag[i];
       EXPECT_NEAR(a.v[i][c], b.v[i][c], tol * 1e3) << "particle " << a.tag[i];
       EXPECT_NEAR(a.w[i][c], b.w[i][c], tol * 1e6) << "particle " << a.tag[i];
     }
-  if (is_serial()) {
+  if (test::is_serial()) {
     EXPECT_EQ(pair_history(ref), pair_history(restarted));
     EXPECT_EQ(ref.rebuilds(), restarted.rebuilds());
   }

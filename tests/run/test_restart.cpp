@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/common/backend.hpp"
 #include "core/errors.hpp"
 #include "core/io/h5md.hpp"
 #include "core/run/scene_run.hpp"
@@ -20,7 +21,6 @@ std::string read_text(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-bool is_serial() { return std::is_same<Kokkos::DefaultExecutionSpace, Kokkos::Serial>::value; }
 }  // namespace
 
 TEST(Restart, ResumedRunEqualsUninterruptedRun) {
@@ -57,14 +57,14 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
   ASSERT_EQ(fa.size(), fb.size());
   ASSERT_GT(fa.size(), 60u);  // the bed and the fines still in it
   EXPECT_EQ(fa.id, fb.id);
-  const double tol = is_serial() ? 0.0 : 1e-8;  // threads and GPUs sum contacts in varying order
+  const double tol = test::is_serial() ? 0.0 : 1e-8;  // threads and GPUs sum contacts in varying order
   for (std::size_t i = 0; i < fa.size(); ++i)
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(fa.position[i][c], fb.position[i][c], tol);
       EXPECT_NEAR(fa.velocity[i][c], fb.velocity[i][c], tol * 1e3);
       EXPECT_NEAR(fa.omega[i][c], fb.omega[i][c], tol * 1e6);
     }
-  if (is_serial()) {
+  if (test::is_serial()) {
     EXPECT_EQ(read_text(a.out_dir + "/observers.csv"), read_text(b.out_dir + "/observers.csv"));
     EXPECT_EQ(read_text(a.out_dir + "/removed.csv"), read_text(b.out_dir + "/removed.csv"));
     EXPECT_EQ(whole.summary["vp"], second.summary["vp"]);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/error_message.hpp"
 #include "core/errors.hpp"
 #include "core/io/h5md.hpp"
 #include "core/run/scene_run.hpp"
@@ -87,13 +88,9 @@ TEST(RunDirectory, ImpossibleInsertionNamesTheScene) {
   RunOptions o;
   o.out_dir = test::scratch_dir("impossible");
   o.progress = false;
-  try {
-    run_scene(scene, o);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("default.toml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("insert.bed.region"), std::string::npos) << e.what();
-  }
+  const std::string e = test::error_message([&] { run_scene(scene, o); });
+  EXPECT_NE(e.find("default.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("insert.bed.region"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
 }
 
@@ -103,12 +100,8 @@ TEST(RunDirectory, LateInsertionThatCannotFitFailsAtTheStart) {
   RunOptions o;
   o.out_dir = test::scratch_dir("impossible-late");
   o.progress = false;
-  try {
-    run_scene(scene, o);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("insert.fines.region"), std::string::npos) << e.what();
-  }
+  const std::string e = test::error_message([&] { run_scene(scene, o); });
+  EXPECT_NE(e.find("insert.fines.region"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(o.out_dir + "/snapshots.xmf"));  // not one step was run
   // the reason is kept for whoever looks at the directory later (sweeps of many runs)
   std::ifstream in(o.out_dir + "/error.json");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/error_message.hpp"
 #include "tests/common/source_paths.hpp"
 #include "core/errors.hpp"
 #include "core/scene/scene_file.hpp"
@@ -60,23 +61,13 @@ std::string at_line(const std::string& line) {
   return "inline.toml:" + std::to_string(n) + ":";
 }
 
-// The message of the InputError that `f` throws ("" when it throws none).
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return error_of([&] { parse_scene(text, "inline.toml", overrides, kData); });
+  return test::error_message([&] { parse_scene(text, "inline.toml", overrides, kData); });
 }
 
 std::string load_error(const std::string& file, const std::vector<std::string>& overrides = {}) {
-  return error_of([&] { load_scene(kData + "/" + file, overrides); });
+  return test::error_message([&] { load_scene(kData + "/" + file, overrides); });
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -279,7 +270,7 @@ TEST(SceneInclude, ValueFromBaseKeepsItsFileInErrors) {
 TEST(SceneInclude, ChildValueKeepsChildFileInErrors) {
   EXPECT_THAT(load_error("child.toml", {"walls.floor.vibration.frequency=-1"}),
               HasSubstr("--set: walls.floor.vibration.frequency: must be >= 0 (got -1)"));
-  EXPECT_THAT(error_of([] { parse_scene("include = \"base.toml\"\n[walls.floor.vibration]\nstart = -1\n", "inline.toml", {}, kData); }),
+  EXPECT_THAT(test::error_message([] { parse_scene("include = \"base.toml\"\n[walls.floor.vibration]\nstart = -1\n", "inline.toml", {}, kData); }),
               HasSubstr("inline.toml:3: walls.floor.vibration.start: must be >= 0"));
 }
 
@@ -413,7 +404,8 @@ TEST(SceneErrors, RegionOutsideDomain) {
   EXPECT_THAT(parse_error(with(region, "region = { lo = [0, 0, 0.6], hi = [0.1, 0.1, 0.9] }")),
               HasSubstr(at_line(region) + " insert.bed.region: lies outside the domain along z"));
   // above_top: z is an offset above the bed, only x and y are checked
-  EXPECT_EQ(parse_error(with(region, "region = { lo = [0, 0, 0.6], hi = [0.1, 0.1, 0.9], above_top = true }")), "");
+  EXPECT_NO_THROW(parse_scene(with(region, "region = { lo = [0, 0, 0.6], hi = [0.1, 0.1, 0.9], above_top = true }"),
+                              "inline.toml", {}, kData));
 }
 
 TEST(SceneErrors, OtherBounds) {
