@@ -246,6 +246,13 @@ std::vector<std::array<double, 3>> PeriodicUnwrapper::sample(const std::vector<i
   return out;
 }
 
+std::array<double, 3> PeriodicUnwrapper::last_wrapped(int id) const {
+  auto it = state_.find(id);
+  if (it == state_.end())
+    throw InputError("PeriodicUnwrapper::last_wrapped: particle id " + std::to_string(id) + " is not tracked");
+  return it->second.last_wrapped;
+}
+
 std::array<double, 3> PeriodicUnwrapper::unwrapped(int id) const {
   auto it = state_.find(id);
   if (it == state_.end())

@@ -111,6 +111,12 @@ class PeriodicUnwrapper {
   // The latest unwrapped position; throws InputError for an id not tracked.
   std::array<double, 3> unwrapped(int id) const;
   void forget(int id) { state_.erase(id); }
+  // Checkpoints: the last wrapped position of a tracked id (throws InputError for one not tracked), and
+  // putting a particle back with both positions as they were.
+  std::array<double, 3> last_wrapped(int id) const;
+  void restore(int id, const std::array<double, 3>& last_wrapped, const std::array<double, 3>& unwrapped) {
+    state_[id] = State{last_wrapped, unwrapped};
+  }
   void clear() { state_.clear(); }
   std::size_t size() const { return state_.size(); }
 

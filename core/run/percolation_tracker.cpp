@@ -8,7 +8,7 @@
 
 namespace sievelab {
 
-PercolationTracker::PercolationTracker(const SceneSpec& scene) {
+PercolationTracker::PercolationTracker(const SceneSpec& scene) : unwrap_(scene.lo, scene.hi, scene.periodic) {
   const PercolationSpec& p = scene.percolation;
   bed_class_ = scene.class_index(p.bed_class);
   perc_class_ = scene.class_index(p.percolating_class);
@@ -17,18 +17,6 @@ PercolationTracker::PercolationTracker(const SceneSpec& scene) {
   bed_diameter_ = 0.5 * (bed.diameter_min + bed.diameter_max);
   bed_bottom_ = p.bed_bottom;
   er_delta_t_ = p.er_delta_t;
-  lo_ = scene.lo;
-  hi_ = scene.hi;
-  periodic_ = scene.periodic;
-}
-
-double PercolationTracker::unwrap_axis(int a, double last, double now) const {
-  double d = now - last;
-  if (periodic_[a]) {
-    const double len = hi_[a] - lo_[a];
-    d -= len * std::round(d / len);
-  }
-  return d;
 }
 
 void PercolationTracker::on_release(const HostSnapshot& h, const std::vector<int>& tags, double t) {
@@ -44,8 +32,8 @@ void PercolationTracker::on_release(const HostSnapshot& h, const std::vector<int
   std::vector<std::array<double, 3>> start;
   for (int tag : tags) {
     const auto& x = h.x[row.at(tag)];
+    unwrap_.update(tag, x);
     Follow f;
-    f.last_wrapped = f.unwrapped = x;
     f.t_prev = t;
     f.z_prev = x[2];
     follow_[tag] = f;
@@ -61,8 +49,7 @@ void PercolationTracker::on_sample(const HostSnapshot& h, double t) {
     const auto it = follow_.find(h.tag[i]);
     if (it == follow_.end() || it->second.gone) continue;
     Follow& f = it->second;
-    for (int a = 0; a < 3; ++a) f.unwrapped[a] += unwrap_axis(a, f.last_wrapped[a], h.x[i][a]);
-    f.last_wrapped = h.x[i];
+    unwrap_.update(h.tag[i], h.x[i]);
     const double z = h.x[i][2];
     // crossing a level between the previous sample and this one, interpolated linearly in time
     auto crossing = [&](double level) { return f.t_prev + (t - f.t_prev) * (f.z_prev - level) / (f.z_prev - z); };
@@ -74,7 +61,7 @@ void PercolationTracker::on_sample(const HostSnapshot& h, double t) {
   if (!er_done_ && t >= t_release_ + er_delta_t_ - 1e-12) {
     er_done_ = true;
     std::vector<std::array<double, 3>> xs;
-    for (const auto& [tag, f] : follow_) xs.push_back(f.unwrapped);
+    for (const auto& [tag, f] : follow_) xs.push_back(unwrap_.unwrapped(tag));  // the gone: where they left
     er_radii_ = horizontal_radii(xs, centre_);
   }
 }
@@ -165,7 +152,8 @@ nlohmann::json PercolationTracker::state() const {
   j["er_radii"] = er_radii_;
   nlohmann::json fs = nlohmann::json::array();
   for (const auto& [tag, f] : follow_)
-    fs.push_back({tag, f.last_wrapped, f.unwrapped, f.t_prev, f.z_prev, f.t_enter, f.t_exit, f.gone});
+    fs.push_back({tag, unwrap_.last_wrapped(tag), unwrap_.unwrapped(tag), f.t_prev, f.z_prev, f.t_enter, f.t_exit,
+                  f.gone});
   j["follow"] = fs;
   nlohmann::json rs = nlohmann::json::array();
   for (const auto& r : records_) rs.push_back({r.id, r.t_enter, r.t_exit, r.z_enter, r.z_exit});
@@ -182,10 +170,10 @@ void PercolationTracker::restore(const nlohmann::json& j) {
   n0_ = j.at("n0");
   er_radii_ = j.at("er_radii").get<std::vector<double>>();
   follow_.clear();
+  unwrap_.clear();
   for (const auto& e : j.at("follow")) {
+    unwrap_.restore(e[0].get<int>(), e[1].get<std::array<double, 3>>(), e[2].get<std::array<double, 3>>());
     Follow f;
-    f.last_wrapped = e[1];
-    f.unwrapped = e[2];
     f.t_prev = e[3];
     f.z_prev = e[4];
     f.t_enter = e[5];

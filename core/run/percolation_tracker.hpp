@@ -41,17 +41,14 @@ class PercolationTracker {
 
  private:
   struct Follow {
-    std::array<double, 3> last_wrapped{0, 0, 0}, unwrapped{0, 0, 0};
     double t_prev = 0, z_prev = 0;
     double t_enter = -1, t_exit = -1;
     bool gone = false;
   };
-  double unwrap_axis(int a, double last, double now) const;
 
   int bed_class_ = 0, perc_class_ = 0;
   double bed_diameter_ = 0, bed_bottom_ = 0, er_delta_t_ = 0;
-  std::array<double, 3> lo_{}, hi_{};
-  std::array<bool, 3> periodic_{};
+  PeriodicUnwrapper unwrap_;  // horizontal positions across periodic boundaries, by tag
   bool released_ = false, er_done_ = false;
   double t_release_ = 0, bed_top_ = 0;
   std::array<double, 2> centre_{0, 0};
