@@ -1,9 +1,16 @@
-// `sievelab superellipse contact|table`: inspect the exact common-normal contact and the Fourier-table model of a
-// pair of identical superellipses (thesis chapter 7). Shapes are built with a = 1 (semi-major axis), b = 1/alpha;
-// lengths are printed in those units and errors in units of D, the circumscribed diameter.
+// `sievelab superellipse contact|table|pack`: inspect the exact common-normal contact and the Fourier-table model of
+// a pair of identical superellipses (thesis chapter 7), and run a 2D packing (thesis 7.2.4). For contact and table,
+// shapes are built with a = 1 (semi-major axis), b = 1/alpha; lengths are printed in those units and errors in
+// units of D, the circumscribed diameter.
+#include <Kokkos_Core.hpp>
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <optional>
+#include <thread>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,7 +19,10 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "core/io/atomic_write.hpp"
 #include "core/superellipse/fourier_table.hpp"
+#include "core/superellipse/pack_scene.hpp"
+#include "core/superellipse/packing.hpp"
 #include "core/superellipse/table_file.hpp"
 #include "core/superellipse/validated_range.hpp"
 #include "kokkos_kernels/superellipse/common_normal.hpp"
@@ -198,6 +208,72 @@ int run_table(const TableArgs& a) {
   return 0;
 }
 
+struct PackArgs {
+  std::string scene, out, tables;
+  std::optional<double> eta, alpha, mu, lambda, width, target_height, fill_height, max_time;
+  std::optional<std::string> model;
+  std::optional<long long> seed;
+};
+
+std::string cpu_name() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+
+int run_pack(const PackArgs& a) {
+  se::PackSpec spec = se::load_pack_scene(a.scene);
+  // Command-line overrides of a one-shape scene (the Table 7-3 grid is run from one scene this way).
+  if ((a.eta || a.alpha) && spec.species.size() != 1)
+    throw std::invalid_argument("superellipse pack: --eta/--alpha apply only to a scene with one [[shape]]");
+  if (a.eta) spec.species[0].eta = *a.eta;
+  if (a.alpha) spec.species[0].alpha = *a.alpha;
+  if (a.mu) spec.mu = *a.mu;
+  if (a.lambda) spec.lambda = *a.lambda;
+  if (a.width) spec.width = *a.width;
+  if (a.target_height) spec.target_height = *a.target_height;
+  if (a.fill_height) spec.fill_height = *a.fill_height;
+  if (a.max_time) spec.max_time = *a.max_time;
+  if (a.model) spec.model = *a.model;
+  if (a.seed) {
+    if (*a.seed < 0) throw std::invalid_argument("superellipse pack: --seed must be >= 0");
+    spec.seed = static_cast<std::uint64_t>(*a.seed);
+  }
+  se::validate_pack_spec(spec);
+  std::filesystem::create_directories(a.out);
+  const std::string tables = !a.tables.empty() ? a.tables
+                             : !spec.table_cache.empty() ? spec.table_cache
+                                                         : (std::filesystem::path(a.out) / "tables").string();
+  std::optional<Kokkos::ScopeGuard> guard;
+  if (!Kokkos::is_initialized()) guard.emplace();
+  const auto t0 = std::chrono::steady_clock::now();
+  se::PackResult r = se::run_packing(spec, tables, &std::cerr);
+  r.summary["wall_time_s"]["total"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.summary["scene"] = a.scene;
+  r.summary["machine"] = {{"cpu", cpu_name()},
+                          {"hardware_threads", std::thread::hardware_concurrency()},
+                          {"kokkos_execution_space", Kokkos::DefaultExecutionSpace::name()}};
+  std::ostringstream csv;
+  csv << "tag,shape,x,y,theta,vx,vy,omega\n";
+  csv.precision(17);
+  for (const se::Particle2D& p : r.particles)
+    csv << p.tag << "," << p.shape << "," << p.x << "," << p.y << "," << p.theta << "," << p.vx << "," << p.vy
+        << "," << p.omega << "\n";
+  write_file_atomic((std::filesystem::path(a.out) / "particles.csv").string(), csv.str());
+  write_file_atomic((std::filesystem::path(a.out) / "summary.json").string(), r.summary.dump(1) + "\n");
+  std::cout << "packing fraction " << r.summary["packing_fraction"].get<double>() << ", coordination number "
+            << r.summary["coordination_number"].get<double>() << " (" << r.summary["particles"].get<int>()
+            << " particles, bed " << r.summary["bed_height_D"].get<double>() << " D, "
+            << (r.summary["settled"].get<bool>() ? "settled" : "NOT settled") << " at t = "
+            << r.summary["simulated_time_s"].get<double>() << " s); wrote " << a.out << "/summary.json\n";
+  return 0;
+}
+
 void add_shape_options(CLI::App* cmd, ShapeArgs& a) {
   cmd->add_option("--eta", a.eta, "squareness eta > 1")->required();
   cmd->add_option("--alpha", a.alpha, "aspect ratio a/b >= 1")->required();
@@ -227,6 +303,23 @@ void add_superellipse_command(CLI::App& app) {
   table->add_option("--samples", t->samples, "random angles for the error against the exact solver (default 2000)");
   table->add_flag("--json", t->json, "print one JSON object");
   table->callback([t]() { run_table(*t); });
+
+  auto p = std::make_shared<PackArgs>();
+  CLI::App* pack = se_cmd->add_subcommand("pack", "settle a 2D packing (scene TOML) and write summary.json");
+  pack->add_option("scene", p->scene, "packing scene file (TOML, scenarios/superellipse/)")->required();
+  pack->add_option("--out", p->out, "output directory (summary.json, particles.csv)")->required();
+  pack->add_option("--tables", p->tables, "directory of cached Fourier tables (default: the scene's, else OUT/tables)");
+  pack->add_option("--eta", p->eta, "override the squareness of a one-shape scene");
+  pack->add_option("--alpha", p->alpha, "override the aspect ratio of a one-shape scene");
+  pack->add_option("--mu", p->mu, "override the sliding friction coefficient");
+  pack->add_option("--lambda", p->lambda, "override the table truncation lambda");
+  pack->add_option("--model", p->model, "override the contact model: table or exact");
+  pack->add_option("--seed", p->seed, "override the random seed");
+  pack->add_option("--width", p->width, "override the box width (units of D)");
+  pack->add_option("--target-height", p->target_height, "override the target bed height (units of D)");
+  pack->add_option("--fill-height", p->fill_height, "override the generation height (units of D)");
+  pack->add_option("--max-time", p->max_time, "override the largest simulated time (s)");
+  pack->callback([p]() { run_pack(*p); });
 }
 
 }  // namespace sievelab::cli

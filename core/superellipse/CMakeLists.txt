@@ -1,6 +1,13 @@
-# Superellipse contact (thesis chapter 7): geometry integrals, overlap database, Fourier tables (FFTW3), table files.
+# Superellipse contact (thesis chapter 7): geometry integrals, overlap database, Fourier tables (FFTW3), table files,
+# and the 2D DEM with its packing driver.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3)
+pkg_check_modules(SE_TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# Packing scene files (TOML): host code only, no Kokkos (so toml++ never meets nvcc).
+add_library(sievelab_superellipse_scene STATIC pack_scene.cpp)
+target_include_directories(sievelab_superellipse_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sievelab_superellipse_scene PRIVATE PkgConfig::SE_TOMLPLUSPLUS sievelab_warnings)
 
 add_library(sievelab_superellipse
   geometry.cpp
@@ -9,8 +16,10 @@ add_library(sievelab_superellipse
   fourier_table.cpp
   table_file.cpp
   validated_range.cpp
+  dem2d.cpp
+  packing.cpp
 )
 target_include_directories(sievelab_superellipse PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_superellipse
-  PUBLIC sievelab_kernels nlohmann_json::nlohmann_json
+  PUBLIC sievelab_kernels nlohmann_json::nlohmann_json sievelab_superellipse_scene
   PRIVATE PkgConfig::FFTW3 sievelab_io sievelab_warnings)

@@ -14,6 +14,17 @@ add_executable(sievelab_superellipse_tests
 target_link_libraries(sievelab_superellipse_tests PRIVATE sievelab_superellipse GTest::gtest_main sievelab_warnings)
 gtest_discover_tests(sievelab_superellipse_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS superellipse)
 
+# The 2D DEM and the packing driver (Kokkos initialised once by tests/kokkos_test_main.cpp).
+add_executable(sievelab_superellipse_dem_tests
+  ${PROJECT_SOURCE_DIR}/tests/kokkos_test_main.cpp
+  test_dem2d.cpp
+  test_packing.cpp
+)
+target_link_libraries(sievelab_superellipse_dem_tests PRIVATE sievelab_superellipse GTest::gtest sievelab_warnings)
+target_include_directories(sievelab_superellipse_dem_tests PRIVATE ${SIEVELAB_TEST_GENERATED_INCLUDE})
+gtest_discover_tests(sievelab_superellipse_dem_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS superellipse)
+
 # The CLI as users (and these tests) inspect a table: the exact column must print the ORACLES.md number
 # (a = 1, b = 0.5, eta = 2, theta = phi = 45 deg: h_max = 1.667928, n0 at 70.664 deg), and bad input must fail
 # with a message naming the option.

@@ -1,0 +1,326 @@
+#include "core/superellipse/dem2d.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "core/superellipse/geometry.hpp"
+#include "kokkos_kernels/integrate.hpp"
+
+namespace sievelab::superellipse {
+
+namespace {
+
+void check_setup(const Dem2DSetup& s, const std::vector<Particle2D>& particles) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("superellipse DEM: " + what); };
+  if (s.shapes.empty() || s.shapes.size() > static_cast<std::size_t>(kMaxShapes)) bad("one or two shapes");
+  for (const Shape& sh : s.shapes)
+    if (!is_valid_shape(sh)) bad("a shape has eta <= 1 or a non-positive semi-axis");
+  if (!(s.width > 0.0)) bad("box width must be > 0");
+  if (!(s.dt > 0.0)) bad("dt must be > 0");
+  if (!(s.density > 0.0) || !(s.thickness > 0.0)) bad("density and thickness must be > 0");
+  if (!(s.material.youngs_i > 0.0) || !(s.material.youngs_j > 0.0)) bad("Young's modulus must be > 0");
+  if (!(s.material.mu >= 0.0) || !(s.material.mu_r >= 0.0)) bad("friction coefficients must be >= 0");
+  for (const Particle2D& p : particles)
+    if (p.shape < 0 || p.shape >= static_cast<int>(s.shapes.size())) bad("particle shape index out of range");
+  if (s.method == ContactMethod::table)
+    for (int k = 0; k < kPairTypes; ++k)
+      if (!s.tables[k].nodes.empty() &&
+          s.tables[k].nodes.size() != static_cast<std::size_t>(s.tables[k].n) * s.tables[k].n * kTableComponents)
+        bad("table " + std::to_string(k) + " has the wrong number of node values");
+}
+
+template <class Tag>
+PairStats launch_pairs(const PairForce2DKernel& k, int np) {
+  PairStats stats;
+  Kokkos::parallel_reduce("sievelab::superellipse::pair_forces", Kokkos::RangePolicy<ExecSpace, Tag>(0, np), k,
+                          stats);
+  return stats;
+}
+
+template <class Tag>
+int launch_counts(const ContactCount2DKernel& k, int np) {
+  int failures = 0;
+  Kokkos::parallel_reduce("sievelab::superellipse::contact_counts", Kokkos::RangePolicy<ExecSpace, Tag>(0, np), k,
+                          failures);
+  return failures;
+}
+
+}  // namespace
+
+SuperellipseDem2D::SuperellipseDem2D(const Dem2DSetup& setup, const std::vector<Particle2D>& particles)
+    : setup_(setup) {
+  check_setup(setup_, particles);
+  const int nshapes = static_cast<int>(setup_.shapes.size());
+  for (int k = 0; k < kMaxShapes; ++k) {
+    const Shape sh = setup_.shapes[k < nshapes ? k : 0];
+    models_.shapes[k] = sh;
+    models_.radius[k] = circumscribed_radius(sh);
+    // Eq. 7.3 per unit thickness: m = rho A, I = rho J (J the polar moment of area), times the thickness.
+    mass_[k] = setup_.density * area(sh) * setup_.thickness;
+    inertia_[k] = setup_.density * polar_moment(sh) * setup_.thickness;
+  }
+  r_max_ = 0;
+  for (int k = 0; k < nshapes; ++k) r_max_ = std::max(r_max_, models_.radius[k]);
+  skin_ = setup_.skin > 0 ? setup_.skin : 0.2 * r_max_;
+  for (int k = 0; k < kPairTypes; ++k) {
+    const PairTable& t = setup_.tables[k];
+    models_.use_table[k] = setup_.method == ContactMethod::table && !t.nodes.empty() ? 1 : 0;
+    if (!models_.use_table[k]) {
+      models_.tables[k] = {0, nullptr, 1.0};
+      continue;
+    }
+    table_nodes_[k] = View<double*>("se_table_nodes", t.nodes.size());
+    auto h = Kokkos::create_mirror_view(table_nodes_[k]);
+    for (std::size_t q = 0; q < t.nodes.size(); ++q) h(q) = t.nodes[q];
+    Kokkos::deep_copy(table_nodes_[k], h);
+    models_.tables[k] = {t.n, table_nodes_[k].data(), t.length_scale};
+  }
+  // The walls bound x; y is open upwards. The cell grid spans the particles' bounding box (not periodic).
+  box_.lo[0] = 0.0;
+  box_.hi[0] = setup_.width;
+  box_.lo[1] = 0.0;
+  box_.hi[1] = 1.0;
+
+  np_ = static_cast<int>(particles.size());
+  x_ = VecView("se_x", np_);
+  v_ = VecView("se_v", np_);
+  w_ = VecView("se_w", np_);
+  force_ = VecView("se_force", np_);
+  torque_ = VecView("se_torque", np_);
+  theta_ = ScalarView("se_theta", np_);
+  mass_v_ = ScalarView("se_mass", np_);
+  inv_mass_ = ScalarView("se_inv_mass", np_);
+  inv_inertia_ = ScalarView("se_inv_inertia", np_);
+  w_inv_norm_ = ScalarView("se_w_inv_norm", np_);
+  radius_ = ScalarView("se_radius", np_);
+  shape_ = IntView("se_shape", np_);
+  tag_ = IntView("se_tag", np_);
+  scene_ = IntView("se_scene", np_);
+  wall_hist_ = View<double* [kWalls2D]>("se_wall_hist", np_);
+  auto hx = Kokkos::create_mirror_view(x_);
+  auto hv = Kokkos::create_mirror_view(v_);
+  auto hw = Kokkos::create_mirror_view(w_);
+  auto ht = Kokkos::create_mirror_view(theta_);
+  auto hm = Kokkos::create_mirror_view(mass_v_);
+  auto him = Kokkos::create_mirror_view(inv_mass_);
+  auto hii = Kokkos::create_mirror_view(inv_inertia_);
+  auto hr = Kokkos::create_mirror_view(radius_);
+  auto hs = Kokkos::create_mirror_view(shape_);
+  auto htag = Kokkos::create_mirror_view(tag_);
+  for (int i = 0; i < np_; ++i) {
+    const Particle2D& p = particles[i];
+    hx(i, 0) = p.x, hx(i, 1) = p.y, hx(i, 2) = 0.0;
+    hv(i, 0) = p.vx, hv(i, 1) = p.vy, hv(i, 2) = 0.0;
+    hw(i, 0) = 0.0, hw(i, 1) = 0.0, hw(i, 2) = p.omega;
+    ht(i) = p.theta;
+    hm(i) = mass_[p.shape];
+    him(i) = 1.0 / mass_[p.shape];
+    hii(i) = 1.0 / inertia_[p.shape];
+    hr(i) = models_.radius[p.shape];
+    hs(i) = p.shape;
+    htag(i) = i;
+  }
+  Kokkos::deep_copy(x_, hx);
+  Kokkos::deep_copy(v_, hv);
+  Kokkos::deep_copy(w_, hw);
+  Kokkos::deep_copy(theta_, ht);
+  Kokkos::deep_copy(mass_v_, hm);
+  Kokkos::deep_copy(inv_mass_, him);
+  Kokkos::deep_copy(inv_inertia_, hii);
+  Kokkos::deep_copy(radius_, hr);
+  Kokkos::deep_copy(shape_, hs);
+  Kokkos::deep_copy(tag_, htag);
+  list_.capacity = 8;
+  list_.neigh = View<int**>("se_neigh", np_, list_.capacity);
+  list_.nnum = IntView("se_nnum", np_);
+  list_.hist = HistoryView("se_hist", np_, list_.capacity);
+  rebuild_neighbors();
+  evaluate_forces();
+}
+
+void SuperellipseDem2D::rebuild_neighbors() {
+  // As Simulation::rebuild_neighbors: sort by cell, permute every per-particle view, build the half list
+  // (growing it until it fits), carry the pair history over.
+  const double cutoff = 2.0 * r_max_ + skin_;
+  const CellGrid grid = make_cell_grid(box_, x_, np_, cutoff);
+  CellSort sorted = sort_by_cell(grid, x_, np_);
+  View<const SortIndex*> perm = sorted.perm;
+  x_ = permuted(x_, perm);
+  v_ = permuted(v_, perm);
+  w_ = permuted(w_, perm);
+  force_ = permuted(force_, perm);
+  torque_ = permuted(torque_, perm);
+  theta_ = permuted(theta_, perm);
+  mass_v_ = permuted(mass_v_, perm);
+  inv_mass_ = permuted(inv_mass_, perm);
+  inv_inertia_ = permuted(inv_inertia_, perm);
+  w_inv_norm_ = permuted(w_inv_norm_, perm);
+  radius_ = permuted(radius_, perm);
+  shape_ = permuted(shape_, perm);
+  tag_ = permuted(tag_, perm);
+  wall_hist_ = permuted(wall_hist_, perm);
+  force_scatter_ = ScatterVec2D(force_);
+  torque_scatter_ = ScatterVec2D(torque_);
+
+  View<const SortIndex*> start = sorted.cell_start;
+  View<const int*> count = sorted.cell_count;
+  NeighborList fresh;
+  fresh.capacity = list_.capacity;
+  for (;;) {
+    fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_neigh"), np_, fresh.capacity);
+    fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_nnum"), np_);
+    const int need = build_half_list(grid, box_, x_, radius_, scene_, np_, skin_, start, count, fresh);
+    if (need <= fresh.capacity) break;
+    fresh.capacity = need + need / 4 + 1;
+  }
+  fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_hist"), np_, fresh.capacity);
+  remap_history(list_, perm, fresh, np_);
+  list_ = fresh;
+  if (static_cast<int>(x_build_.extent(0)) != np_)
+    x_build_ = VecView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_x_build"), np_);
+  Kokkos::deep_copy(x_build_, x_);
+  ++rebuilds_;
+}
+
+void SuperellipseDem2D::compute_forces(double history_dt) {
+  using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
+  if (std::is_same<Dup, Kokkos::Experimental::ScatterDuplicated>::value) {
+    force_scatter_.reset_except(force_);
+    torque_scatter_.reset_except(torque_);
+  }
+  const ParticleViews2D pv{x_, v_, w_, theta_, mass_v_, shape_};
+  PairForce2DKernel pk{pv, list_.neigh, list_.nnum, list_.hist, models_, setup_.material, history_dt,
+                       force_scatter_, torque_scatter_};
+  const PairStats ps = setup_.method == ContactMethod::table ? launch_pairs<TagTable>(pk, np_)
+                                                              : launch_pairs<TagExact>(pk, np_);
+  Kokkos::Experimental::contribute(force_, force_scatter_);
+  Kokkos::Experimental::contribute(torque_, torque_scatter_);
+  WallForce2DKernel wk{pv, force_, torque_, wall_hist_, models_, setup_.material, {0.0, 0.0, setup_.width},
+                       history_dt};
+  double wall_ratio = 0.0;
+  Kokkos::parallel_reduce("sievelab::superellipse::wall_forces", Kokkos::RangePolicy<ExecSpace>(0, np_), wk,
+                          Kokkos::Max<double>(wall_ratio));
+  failures_ += ps.failures;
+  const double ratio = std::max(ps.max_depth_ratio, wall_ratio);
+  max_overlap_seen_ = std::max(max_overlap_seen_, ratio);
+  if (ratio > setup_.max_overlap_ratio) {
+    std::ostringstream msg;
+    msg << "superellipse DEM: step " << steps_ << " (t = " << time_ << " s): an overlap of " << 100.0 * ratio
+        << " % of D exceeds " << 100.0 * setup_.max_overlap_ratio << " %; the time step (" << setup_.dt
+        << " s) is too large or the input is wrong";
+    throw std::runtime_error(msg.str());
+  }
+}
+
+void SuperellipseDem2D::evaluate_forces() {
+  Kokkos::deep_copy(force_, 0.0);
+  Kokkos::deep_copy(torque_, 0.0);
+  // Evaluating must not advance or reset the history: keep a copy and put it back.
+  HistoryView hist_copy("se_hist_copy", list_.hist.extent(0), list_.hist.extent(1));
+  Kokkos::deep_copy(hist_copy, list_.hist);
+  View<double* [kWalls2D]> wall_copy("se_wall_hist_copy", np_);
+  Kokkos::deep_copy(wall_copy, wall_hist_);
+  compute_forces(0.0);
+  Kokkos::deep_copy(list_.hist, hist_copy);
+  Kokkos::deep_copy(wall_hist_, wall_copy);
+}
+
+void SuperellipseDem2D::step(long n) {
+  IntegrateParams ip;
+  ip.dt = setup_.dt;
+  ip.g[0] = 0.0;
+  ip.g[1] = -setup_.gravity;
+  ip.g[2] = 0.0;
+  const double half_skin2 = 0.25 * skin_ * skin_;
+  for (long k = 0; k < n; ++k) {
+    // The sphere code's velocity Verlet (Eq. 4.1, 4.2): half kick + drift, forces, half kick. Only omega_z is
+    // ever non-zero, so w(i, 2) follows T_z / I_zz; the orientation drifts with the half-kicked omega.
+    KickDriftKernel kd{x_, v_, w_, force_, torque_, x_build_, inv_mass_, inv_inertia_, w_inv_norm_, ip};
+    StepMonitor mon;
+    Kokkos::parallel_reduce("sievelab::superellipse::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
+    Kokkos::parallel_for("sievelab::superellipse::orientation", Kokkos::RangePolicy<ExecSpace>(0, np_),
+                         OrientationDriftKernel{theta_, w_, setup_.dt});
+    if (mon.nonfinite > 0)
+      throw std::runtime_error("superellipse DEM: step " + std::to_string(steps_ + 1) + ": " +
+                               std::to_string(mon.nonfinite) + " particle(s) with a non-finite position or velocity");
+    time_ += setup_.dt;
+    ++steps_;
+    if (mon.max_disp2 > half_skin2) rebuild_neighbors();
+    compute_forces(setup_.dt);
+    KickKernel kick{v_, w_, force_, torque_, inv_mass_, inv_inertia_, ip};
+    Kokkos::parallel_for("sievelab::superellipse::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
+  }
+}
+
+std::vector<Particle2D> SuperellipseDem2D::particles() const {
+  auto hx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x_);
+  auto hv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v_);
+  auto hw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), w_);
+  auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), theta_);
+  auto hs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), shape_);
+  auto htag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), tag_);
+  std::vector<Particle2D> out(np_);
+  for (int i = 0; i < np_; ++i) {
+    Particle2D& p = out[htag(i)];
+    p.x = hx(i, 0), p.y = hx(i, 1), p.theta = ht(i);
+    p.vx = hv(i, 0), p.vy = hv(i, 1), p.omega = hw(i, 2);
+    p.shape = hs(i);
+    p.tag = htag(i);
+  }
+  return out;
+}
+
+std::vector<std::array<double, 3>> SuperellipseDem2D::forces() const {
+  auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), force_);
+  auto htq = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), torque_);
+  auto htag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), tag_);
+  std::vector<std::array<double, 3>> out(np_);
+  for (int i = 0; i < np_; ++i) out[htag(i)] = {hf(i, 0), hf(i, 1), htq(i, 2)};
+  return out;
+}
+
+std::vector<int> SuperellipseDem2D::contact_counts() const {
+  IntView count("se_contact_count", np_);
+  const ParticleViews2D pv{x_, v_, w_, theta_, mass_v_, shape_};
+  ContactCount2DKernel ck{pv, list_.neigh, list_.nnum, list_.hist, models_, count};
+  const int failures = setup_.method == ContactMethod::table ? launch_counts<TagTable>(ck, np_)
+                                                              : launch_counts<TagExact>(ck, np_);
+  if (failures > 0)
+    throw std::runtime_error("superellipse DEM: " + std::to_string(failures) +
+                             " contact(s) without a converged geometry while counting contacts");
+  auto hc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), count);
+  auto htag = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), tag_);
+  std::vector<int> out(np_);
+  for (int i = 0; i < np_; ++i) out[htag(i)] = hc(i);
+  return out;
+}
+
+double SuperellipseDem2D::max_speed() const {
+  const VecView v = v_;
+  double m2 = 0.0;
+  Kokkos::parallel_reduce(
+      "sievelab::superellipse::max_speed", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, double& r) {
+        const double s2 = v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1);
+        if (s2 > r) r = s2;
+      },
+      Kokkos::Max<double>(m2));
+  return std::sqrt(m2);
+}
+
+double SuperellipseDem2D::kinetic_energy() const {
+  const VecView v = v_, w = w_;
+  const ScalarView im = inv_mass_, ii = inv_inertia_;
+  double e = 0.0;
+  Kokkos::parallel_reduce(
+      "sievelab::superellipse::kinetic_energy", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, double& r) {
+        r += 0.5 * (v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1)) / im(i) + 0.5 * w(i, 2) * w(i, 2) / ii(i);
+      },
+      e);
+  return e;
+}
+
+}  // namespace sievelab::superellipse
