@@ -144,8 +144,12 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
       friction_ = friction_ || l.mu_s > 0;
       rolling_ = rolling_ || l.mu_r > 0;
     }
-  for (const auto& w : spec.walls) moving_ = moving_ || w.amplitude > 0;
-  upload(spec);
+  for (auto& w : spec_.walls) {  // history slots: one per wall, five per deck (kokkos_kernels/walls.hpp)
+    w.slot = wall_slots_;
+    wall_slots_ += w.nslots();
+    moving_ = moving_ || w.vibrates();
+  }
+  upload(spec_);
   spec_.particles.clear();  // the state lives in the Views from here on
   rebuild_neighbors();
   compute_forces(dt_);
@@ -167,7 +171,7 @@ void Simulation::upload(const SystemSpec& spec) {
   s_.class_id = IntView("class_id", np_);
   s_.scene_id = IntView("scene_id", np_);
   s_.tag = IntView("tag", np_);
-  s_.wall_hist = HistoryView("wall_hist", np_, std::max(nwalls_, 1));
+  s_.wall_hist = HistoryView("wall_hist", np_, std::max(wall_slots_, 1));
   set_particle_rows(spec.particles, 0, 0);
 
   const int nm = spec.materials.size();
@@ -503,7 +507,7 @@ void Simulation::check_overlap(double max_ratio) const {
       for (int k = 0; k < nwalls_; ++k) {
         Vec3 n;
         if (!spec_.walls[k].acts_on(h.scene_id[i], h.class_id[i])) continue;
-        const double delta = spec_.walls[k].overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
+        const double delta = spec_.walls[k].max_overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
         if (delta / (2.0 * h.radius[i]) > best) best = delta / (2.0 * h.radius[i]), bi = i, bj = k;
       }
     msg << " between particle " << (bi >= 0 ? h.tag[bi] : -1) << " and wall " << bj;
@@ -609,10 +613,12 @@ double Simulation::elastic_energy() const {
           if (delta > 0) sum += hertz_energy(coeffs(mat(i), mat(j)), r(i) * r(j) / (r(i) + r(j)), delta);
         }
         for (int k = 0; k < nwalls; ++k) {
-          Vec3 n;
           if (!walls(k).acts_on(scene(i), cls(i))) continue;
-          const double delta = walls(k).overlap(xi, r(i), t, n);
-          if (delta > 0) sum += hertz_energy(coeffs(mat(i), walls(k).material), r(i), delta);
+          double delta[kMaxWallSlots];
+          Vec3 n[kMaxWallSlots];
+          walls(k).contacts(xi, r(i), t, delta, n);
+          for (int slot = 0; slot < walls(k).nslots(); ++slot)
+            if (delta[slot] > 0) sum += hertz_energy(coeffs(mat(i), walls(k).material), r(i), delta[slot]);
         }
       },
       e);
@@ -642,8 +648,11 @@ void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector
           }
         }
         for (int k = 0; k < nwalls; ++k) {
-          Vec3 n;
-          if (walls(k).acts_on(scene(i), cls(i)) && walls(k).overlap(xi, r(i), t, n) > 0) wc(i) += 1;
+          if (!walls(k).acts_on(scene(i), cls(i))) continue;
+          double delta[kMaxWallSlots];
+          Vec3 n[kMaxWallSlots];
+          walls(k).contacts(xi, r(i), t, delta, n);
+          for (int slot = 0; slot < walls(k).nslots(); ++slot) wc(i) += delta[slot] > 0 ? 1 : 0;
         }
       });
   auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pc);

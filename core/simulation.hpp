@@ -48,7 +48,7 @@ struct ParticleState {
   ScalarView radius, mass, inv_mass, inv_inertia;
   ScalarView w_inv_norm;  // 1/|ω| (0 for ω = 0), kept by the kick-drift kernel for ω̂ in Eq. 3.5
   IntView material, class_id, scene_id, tag;
-  HistoryView wall_hist;  // (particle, wall)
+  HistoryView wall_hist;  // (particle, wall slot)
 };
 
 // A host copy of the state, ordered by tag (the order particles were added; tags of removed particles are
@@ -121,6 +121,7 @@ class Simulation {
   Box box_;
   int np_ = 0;
   int nwalls_ = 0;
+  int wall_slots_ = 0;  // Σ nslots() over the walls: columns of wall_hist
   double dt_ = 0, dt_rule_ = 0, skin_ = 0, time_ = 0;
   long steps_ = 0, rebuilds_ = 0;
   int next_tag_ = 0;

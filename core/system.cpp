@@ -57,8 +57,14 @@ int SystemSpec::add_wall(const Wall& w) {
     throw InputError(who + "rectangle half-lengths must be > 0");
   if (w.type == static_cast<int>(WallType::CylinderInside) && !(w.radius > 0))
     throw InputError(who + "cylinder radius = " + num(w.radius) + " must be > 0");
-  if (!(w.amplitude >= 0) || !(w.frequency >= 0) || !std::isfinite(w.amplitude) || !std::isfinite(w.frequency))
-    throw InputError(who + "vibration amplitude and frequency must be finite and >= 0");
+  if (w.type == static_cast<int>(WallType::Deck)) {
+    const DeckGeometry& g = w.deck;
+    if (!(g.length > 0 && g.thickness > 0 && g.aperture_a > 0 && g.aperture_s > 0 && g.bar > 0))
+      throw InputError(who + "deck length, thickness, apertures and bar must be > 0");
+  }
+  if (!(w.amplitude >= 0) || !(w.frequency >= 0) || !std::isfinite(w.amplitude) || !std::isfinite(w.frequency) ||
+      !(w.amplitude2 >= 0) || !std::isfinite(w.amplitude2) || !std::isfinite(w.phase2))
+    throw InputError(who + "vibration amplitudes, frequency and phase must be finite, amplitudes and frequency >= 0");
   walls.push_back(w);
   return static_cast<int>(walls.size()) - 1;
 }
@@ -97,11 +103,29 @@ Wall cylinder_inside_wall(std::array<double, 3> axis_point, std::array<double, 3
   return w;
 }
 
+Wall deck_wall(const DeckGeometry& g, int material) {
+  Wall w;
+  w.type = static_cast<int>(WallType::Deck);
+  w.deck = g;
+  w.p = {g.origin[0], g.origin[1], g.origin[2]};
+  w.u = {1, 0, 0};
+  w.w = {0, g.cos_t, -g.sin_t};
+  w.n = {0, g.sin_t, g.cos_t};
+  w.material = material;
+  return w;
+}
+
 void set_vibration(Wall& wall, double amplitude, double frequency, std::array<double, 3> dir, double start_time) {
   wall.amplitude = amplitude;
   wall.frequency = frequency;
   wall.dir = unit(dir, "vibration direction");
   wall.start_time = start_time;
+}
+
+void set_second_vibration(Wall& wall, double amplitude, std::array<double, 3> dir, double phase) {
+  wall.amplitude2 = amplitude;
+  wall.dir2 = unit(dir, "second vibration direction");
+  wall.phase2 = phase;
 }
 
 }  // namespace sievelab

@@ -47,7 +47,12 @@ Wall rectangle_wall(std::array<double, 3> centre, std::array<double, 3> u, doubl
                     std::array<double, 3> w, double half_w, int material);
 Wall cylinder_inside_wall(std::array<double, 3> axis_point, std::array<double, 3> axis, double radius,
                           int material);
+// The perforated deck of `g` (kokkos_kernels/walls.hpp: five contact slots).
+Wall deck_wall(const DeckGeometry& g, int material);
 // Sinusoidal vibration A·sin(2πf(t − t0)) along `dir`.
 void set_vibration(Wall& wall, double amplitude, double frequency, std::array<double, 3> dir, double start_time);
+// A second component at the same frequency: A2·sin(2πf(t − t0) + phase) along `dir2` (a deck along its
+// length and its normal, chapter 4.2.1.2).
+void set_second_vibration(Wall& wall, double amplitude, std::array<double, 3> dir, double phase);
 
 }  // namespace sievelab

@@ -1,12 +1,24 @@
 #pragma once
 // Walls: infinite plane, finite rectangle (face, edges and corners by its closest point), inside of a
-// cylinder. Any wall may vibrate sinusoidally along an axis: offset A·sin(2πf(t − t0)) for t ≥ t0; its
-// position and velocity at time t enter the contact (chapter 3.2.1).
+// cylinder, and the perforated screen deck (core/screen/deck_geometry.hpp). Any wall may vibrate
+// sinusoidally: offset A·sin(2πf(t − t0))·dir + A2·sin(2πf(t − t0) + φ2)·dir2 for t ≥ t0 (chapter 3.2.1:
+// a bed floor along z; chapter 4.2.1.2: a deck "sinusoidal, both along y and z"); its position and
+// velocity at time t enter the contact.
+//
+// A wall has `nslots()` contact slots, each with its own overlap, normal and tangential history: one for
+// the smooth walls; five for a deck, since a sphere can touch several features of it at once (a sphere
+// wider than an aperture rests on its four rims):
+//   slot 0     the top or bottom face where the centre lies over solid plate, or the plate's ends
+//   slots 1–4  where the centre lies over an aperture: the solid on each of its four sides, by its
+//              closest point, which is on an aperture wall (the sphere is level with the plate) or on a
+//              rim edge (above or below it), so edge contacts get the edge's normal
+#include "core/screen/deck_geometry.hpp"
 #include "kokkos_kernels/contact_law.hpp"
 
 namespace sievelab {
 
-enum class WallType : int { Plane = 0, Rectangle = 1, CylinderInside = 2 };
+enum class WallType : int { Plane = 0, Rectangle = 1, CylinderInside = 2, Deck = 3 };
+constexpr int kMaxWallSlots = 5;
 
 struct Wall {
   int type = 0;
@@ -19,9 +31,16 @@ struct Wall {
   double half_u = 0, half_w = 0;  // rectangle half-lengths
   double radius = 0;              // cylinder radius
   double axial_min = -1e300, axial_max = 1e300;  // cylinder extent along n, measured from p
+  DeckGeometry deck;              // deck (its origin is relative to p, which holds the world origin)
+  int slot = 0;                   // first tangential-history slot of this wall (set by the Simulation)
   // vibration
   double amplitude = 0, frequency = 0, start_time = 0;
   Vec3 dir{0, 0, 1};
+  double amplitude2 = 0, phase2 = 0;  // second component: amplitude (m) and phase lead (rad) along dir2
+  Vec3 dir2{0, 0, 1};
+
+  KOKKOS_INLINE_FUNCTION int nslots() const { return type == static_cast<int>(WallType::Deck) ? kMaxWallSlots : 1; }
+  KOKKOS_INLINE_FUNCTION bool vibrates() const { return amplitude > 0.0 || amplitude2 > 0.0; }
 
   KOKKOS_INLINE_FUNCTION bool acts_on(int scene, int cls) const {
     return (scene_id < 0 || scene_id == scene) && ((class_mask >> cls) & 1u) != 0u;
@@ -30,15 +49,42 @@ struct Wall {
     return 2.0 * 3.14159265358979323846 * frequency * (t - start_time);
   }
   KOKKOS_INLINE_FUNCTION Vec3 offset(double t) const {
-    if (amplitude == 0.0 || t < start_time) return {0, 0, 0};
-    return (amplitude * Kokkos::Experimental::sin(phase(t))) * dir;
+    if (!vibrates() || t < start_time) return {0, 0, 0};
+    const Vec3 one = (amplitude * Kokkos::Experimental::sin(phase(t))) * dir;
+    if (amplitude2 == 0.0) return one;
+    return one + (amplitude2 * Kokkos::Experimental::sin(phase(t) + phase2)) * dir2;
   }
   KOKKOS_INLINE_FUNCTION Vec3 velocity(double t) const {
-    if (amplitude == 0.0 || t < start_time) return {0, 0, 0};
-    return (amplitude * 2.0 * 3.14159265358979323846 * frequency * Kokkos::Experimental::cos(phase(t))) * dir;
+    if (!vibrates() || t < start_time) return {0, 0, 0};
+    const double omega = 2.0 * 3.14159265358979323846 * frequency;
+    const Vec3 one = (amplitude * omega * Kokkos::Experimental::cos(phase(t))) * dir;
+    if (amplitude2 == 0.0) return one;
+    return one + (amplitude2 * omega * Kokkos::Experimental::cos(phase(t) + phase2)) * dir2;
   }
 
-  // Overlap δ (> 0 in contact) and the unit normal pointing from the wall to the particle centre c.
+  // Overlaps δ[k] (> 0 in contact) and unit normals n[k] (from the wall towards the centre c) of the
+  // nslots() contact slots; a slot not in contact gets δ <= 0.
+  KOKKOS_INLINE_FUNCTION void contacts(Vec3 c, double r, double t, double* delta, Vec3* normal) const {
+    if (type == static_cast<int>(WallType::Deck)) {
+      deck_contacts(c - (p + offset(t)), r, delta, normal);
+      return;
+    }
+    delta[0] = overlap(c, r, t, normal[0]);
+  }
+
+  // The largest overlap of any slot (and its normal): what overlap limits and contact counts look at.
+  KOKKOS_INLINE_FUNCTION double max_overlap(Vec3 c, double r, double t, Vec3& normal) const {
+    double delta[kMaxWallSlots];
+    Vec3 n[kMaxWallSlots];
+    contacts(c, r, t, delta, n);
+    int best = 0;
+    for (int k = 1; k < nslots(); ++k)
+      if (delta[k] > delta[best]) best = k;
+    normal = n[best];
+    return delta[best];
+  }
+
+  // Smooth walls (one slot): overlap δ (> 0 in contact) and the unit normal from the wall to the centre c.
   KOKKOS_INLINE_FUNCTION double overlap(Vec3 c, double r, double t, Vec3& normal) const {
     const Vec3 q = c - (p + offset(t));
     if (type == static_cast<int>(WallType::Plane)) {
@@ -64,6 +110,47 @@ struct Wall {
     normal = (-1.0 / rl) * radial;
     return r + rl - radius;
   }
+
+  // Deck slots for a centre at q from the deck's (moving) origin; see the comment at the top.
+  KOKKOS_INLINE_FUNCTION void deck_contacts(Vec3 q, double r, double* delta, Vec3* normal) const {
+    for (int k = 0; k < kMaxWallSlots; ++k) delta[k] = -1.0;
+    const DeckGeometry& g = deck;
+    double a, s, h;
+    g.to_local(q.x, q.y, q.z, a, s, h);
+    const double hc = h < -g.thickness ? -g.thickness : (h > 0.0 ? 0.0 : h);  // h clamped to the plate
+    const double dh = h - hc;
+    double a_lo = 0, s_lo = 0;
+    if (s < 0.0 || s > g.length) {  // beyond an end: the closest point of the plate's end face and edges
+      const double ds = s < 0.0 ? s : s - g.length;
+      set_deck_slot(0, 0.0, ds, dh, r, delta, normal);
+    } else if (!g.aperture_at(a, s, a_lo, s_lo)) {  // over solid plate: the nearer face
+      if (h >= -0.5 * g.thickness) {
+        delta[0] = r - h;
+        normal[0] = local_to_world(0.0, 0.0, 1.0);
+      } else {
+        delta[0] = r - (-g.thickness - h);
+        normal[0] = local_to_world(0.0, 0.0, -1.0);
+      }
+    } else {  // over an aperture: the solid beyond each of its four sides
+      set_deck_slot(1, a - a_lo, 0.0, dh, r, delta, normal);
+      set_deck_slot(2, a - (a_lo + g.aperture_a), 0.0, dh, r, delta, normal);
+      set_deck_slot(3, 0.0, s - s_lo, dh, r, delta, normal);
+      set_deck_slot(4, 0.0, s - (s_lo + g.aperture_s), dh, r, delta, normal);
+    }
+  }
+  // Slot k from the local vector (da, ds, dh) from the closest point of the plate to the centre.
+  KOKKOS_INLINE_FUNCTION void set_deck_slot(int k, double da, double ds, double dh, double r, double* delta,
+                                            Vec3* normal) const {
+    const double dist = Kokkos::Experimental::sqrt(da * da + ds * ds + dh * dh);
+    if (!(dist < r) || dist <= 0.0) return;
+    delta[k] = r - dist;
+    normal[k] = local_to_world(da / dist, ds / dist, dh / dist);
+  }
+  KOKKOS_INLINE_FUNCTION Vec3 local_to_world(double a, double s, double h) const {
+    Vec3 v;
+    deck.to_world(a, s, h, v.x, v.y, v.z);
+    return v;
+  }
 };
 
 template <bool Friction, bool Rolling, bool Moving>
@@ -77,7 +164,7 @@ struct WallForceKernel {
   ScalarView radius, mass;
   IntView material, scene, class_id;
   View<Wall*> walls;
-  HistoryView hist;  // (particle, wall)
+  HistoryView hist;  // (particle, wall slot)
   View<PairCoeffs**> coeffs;  // (particle material, wall material)
   double time = 0, dt = 0;
   int nwalls = 0;
@@ -92,11 +179,16 @@ struct WallForceKernel {
     for (int k = 0; k < nwalls; ++k) {
       const Wall& wall = walls(k);
       if (!wall.acts_on(scene(i), class_id(i))) continue;
-      Vec3 n;
-      const double delta = wall.overlap(xi, ri, Moving ? time : -1.0, n);
+      double deltas[kMaxWallSlots];
+      Vec3 normals[kMaxWallSlots];
+      wall.contacts(xi, ri, Moving ? time : -1.0, deltas, normals);
+      for (int slot = 0; slot < wall.nslots(); ++slot) {
+      const int hs = wall.slot + slot;
+      const double delta = deltas[slot];
+      const Vec3 n = normals[slot];
       if (delta <= 0.0) {
-        if (Friction && (hist(i, k, 0) != 0.0 || hist(i, k, 1) != 0.0 || hist(i, k, 2) != 0.0))
-          hist(i, k, 0) = hist(i, k, 1) = hist(i, k, 2) = 0.0;
+        if (Friction && (hist(i, hs, 0) != 0.0 || hist(i, hs, 1) != 0.0 || hist(i, hs, 2) != 0.0))
+          hist(i, hs, 0) = hist(i, hs, 1) = hist(i, hs, 2) = 0.0;
         continue;
       }
       if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
@@ -110,13 +202,14 @@ struct WallForceKernel {
       const double fn = normal_force(c, ri, mass(i), delta, vn);
       f = f + fn * n;
       if (Friction) {
-        Vec3 xs = load(hist, i, k);
+        Vec3 xs = load(hist, i, hs);
         const Vec3 ft = tangential_force(c, fn, delta, n, vrel - vn * n, dt, xs);
-        store(hist, i, k, xs);
+        store(hist, i, hs, xs);
         f = f + ft;
         t = t - ri * cross(n, ft);
       }
       if (Rolling) t = t + rolling_torque(c, ri, fn, w_inv_norm(i) * wi);
+      }
     }
     if (!touched) return;
     add_to(force, i, f);
