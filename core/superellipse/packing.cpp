@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <filesystem>
 #include <ostream>
 #include <random>
@@ -258,6 +259,7 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
   setup.dt = spec.dt;
 
   const auto t_sim = Clock::now();
+  const std::clock_t cpu_sim = std::clock();  // process CPU time: the machine is shared, wall time is not enough
   SuperellipseDem2D sim(setup, initial);
   const long chunk = std::max(1L, std::lround(spec.check_interval / spec.dt));
   bool settled = false;
@@ -273,6 +275,7 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
     }
   }
   const double sim_seconds = seconds_since(t_sim);
+  const double sim_cpu_seconds = static_cast<double>(std::clock() - cpu_sim) / CLOCKS_PER_SEC;
   res.particles = sim.particles();
   const std::vector<int> contacts = sim.contact_counts();
   const PackAnalysis a = analyse_packing(spec, res.shapes, res.particles, contacts);
@@ -327,7 +330,8 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
       {"neighbour_rebuilds", sim.rebuilds()},
       {"solver_failures", sim.failures()},
       {"max_overlap_over_D", sim.max_overlap_seen()},
-      {"wall_time_s", {{"tables", table_seconds}, {"generation", gen_seconds}, {"simulation", sim_seconds}}}};
+      {"wall_time_s", {{"tables", table_seconds}, {"generation", gen_seconds}, {"simulation", sim_seconds}}},
+      {"cpu_time_s", {{"simulation", sim_cpu_seconds}}}};
   return res;
 }
 

@@ -266,3 +266,36 @@ TEST(SuperellipseDem2D, TableForcesAgreeWithExact) {
   EXPECT_LT(force_error(1, 1, tbb), 0.2);
   EXPECT_GT(force_error(0, 0, tbb), 0.3);  // the wrong shape's table
 }
+
+// A tilted elongated ellipse dropped on the floor rocks. Rolling on the floor is damped only by the rolling
+// friction (and weakly by the normal damping), so: its mechanical energy (kinetic + m g y) never rises above the
+// start and keeps falling, and with a large mu_r it comes to rest lying flat.
+TEST(SuperellipseDem2D, RockingEllipseLosesEnergyAndComesToRest) {
+  const se::Shape s = shape_with_diameter(2.0, 2.5);
+  for (double mu_r : {0.005, 0.1}) {
+    se::Dem2DSetup setup = base_setup({s}, 0.3, 0.3, 9.81);
+    setup.material.mu_r = mu_r;
+    setup.dt = 1e-5;
+    std::vector<se::Particle2D> ps(1);
+    ps[0].x = 50 * kD, ps[0].y = s.a, ps[0].theta = 0.4;
+    se::SuperellipseDem2D sim(setup, ps);
+    const double m = sim.mass_of_shape(0);
+    auto energy = [&]() { return sim.kinetic_energy() + m * 9.81 * sim.particles()[0].y; };
+    const double e0 = energy();
+    double highest_late = 0.0, highest_early = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      sim.step(1000);
+      const double e = energy();
+      EXPECT_LT(e, e0 * (1.0 + 1e-6)) << "mu_r " << mu_r << " t " << sim.time();
+      if (k >= 10 && k < 20) highest_early = std::max(highest_early, e - m * 9.81 * s.b);
+      if (k >= 90) highest_late = std::max(highest_late, e - m * 9.81 * s.b);
+    }
+    EXPECT_LT(highest_late, 0.7 * highest_early) << "mu_r " << mu_r;
+    if (mu_r > 0.05) {
+      const auto p = sim.particles();
+      EXPECT_LT(std::fabs(p[0].omega), 1e-2);
+      EXPECT_NEAR(std::remainder(p[0].theta, M_PI), 0.0, 1e-2);
+      EXPECT_LT(std::fabs(p[0].y - s.b), 0.05 * s.b);
+    }
+  }
+}

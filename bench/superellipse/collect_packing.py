@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Collects the summary.json files of run_packing_grid.sh into one results file (bench/results/).
+
+  collect_packing.py GRID_DIR OUT.json [--note TEXT]
+
+Rows per run; per-mu mean coordination numbers; phi against alpha per (eta, mu); the table-vs-exact whole-packing
+speed-up for every case run with both models (same machine, same scene, CPU time of the simulation phase)."""
+import glob
+import json
+import os
+import subprocess
+import sys
+from collections import defaultdict
+
+
+def lscpu():
+    info = {}
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, check=True).stdout
+        for line in out.splitlines():
+            k, _, v = line.partition(":")
+            if k.strip() in ("Model name", "CPU(s)", "Architecture"):
+                info[k.strip()] = v.strip()
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    return info
+
+
+def main():
+    grid, out = sys.argv[1], sys.argv[2]
+    note = sys.argv[sys.argv.index("--note") + 1] if "--note" in sys.argv else ""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(grid, "*", "summary.json"))):
+        with open(path) as f:
+            s = json.load(f)
+        sp = s["species"][0]
+        rows.append({
+            "run": os.path.basename(os.path.dirname(path)),
+            "model": s["model"], "eta": sp["eta"], "alpha": sp["alpha"], "mu": s["parameters"]["mu"],
+            "seed": s["seed"], "circularity": sp["circularity"], "particles": s["particles"],
+            "packing_fraction": s["packing_fraction"], "coordination_number": s["coordination_number"],
+            "rattler_fraction": s["rattler_fraction"], "bed_height_D": s["bed_height_D"],
+            "band_D": s["band_D"], "settled": s["settled"], "final_max_speed": s["final_max_speed"],
+            "simulated_time_s": s["simulated_time_s"], "steps": s["steps"],
+            "solver_failures": s["solver_failures"], "max_overlap_over_D": s["max_overlap_over_D"],
+            "pair_models": s["pair_models"], "warnings": s["warnings"],
+            "simulation_wall_s": s["wall_time_s"]["simulation"],
+            "simulation_cpu_s": s["cpu_time_s"]["simulation"],
+            "table_build_wall_s": s["wall_time_s"]["tables"],
+            "parameters": s["parameters"],
+        })
+    table = [r for r in rows if r["model"] == "table"]
+    cn_by_mu = defaultdict(list)
+    for r in table:
+        cn_by_mu[r["mu"]].append(r["coordination_number"])
+    phi_curves = defaultdict(dict)
+    for r in table:
+        phi_curves[f"eta={r['eta']:g}, mu={r['mu']:g}"][f"{r['alpha']:g}"] = round(r["packing_fraction"], 4)
+    speedups = []
+    by_key = {(r["eta"], r["alpha"], r["mu"], r["seed"], r["model"]): r for r in rows}
+    for (eta, alpha, mu, seed, model), r in sorted(by_key.items()):
+        if model != "table" or (eta, alpha, mu, seed, "exact") not in by_key:
+            continue
+        e = by_key[(eta, alpha, mu, seed, "exact")]
+        # Per simulated step, so that runs stopping at different times compare.
+        t_cpu = r["simulation_cpu_s"] / r["steps"]
+        e_cpu = e["simulation_cpu_s"] / e["steps"]
+        speedups.append({
+            "eta": eta, "alpha": alpha, "mu": mu, "seed": seed, "particles": r["particles"],
+            "table_cpu_ms_per_step": 1e3 * t_cpu, "exact_cpu_ms_per_step": 1e3 * e_cpu,
+            "speedup_cpu_per_step": e_cpu / t_cpu,
+            "speedup_wall_per_step": (e["simulation_wall_s"] / e["steps"]) / (r["simulation_wall_s"] / r["steps"]),
+            "packing_fraction": {"table": r["packing_fraction"], "exact": e["packing_fraction"]},
+            "coordination_number": {"table": r["coordination_number"], "exact": e["coordination_number"]},
+        })
+    result = {
+        "benchmark": "superellipse packing (thesis 7.2.4, Table 7-3; issue 5 section 3)",
+        "note": note,
+        "machine": {"lscpu": lscpu(), "build": "Release, Kokkos Serial backend, one process (nice -n 10)"},
+        "runs": len(rows),
+        "mean_coordination_number_by_mu": {f"{mu:g}": sum(v) / len(v) for mu, v in sorted(cn_by_mu.items())},
+        "packing_fraction_vs_alpha": dict(sorted(phi_curves.items())),
+        "table_vs_exact_whole_packing": speedups,
+        "rows": rows,
+    }
+    with open(out, "w") as f:
+        json.dump(result, f, indent=1, sort_keys=False)
+        f.write("\n")
+
+
+if __name__ == "__main__":
+    main()
