@@ -21,6 +21,9 @@ namespace sievelab::superellipse {
 
 // Contact model of a run, as a tag type of the pair kernel (LAMMPS KOKKOS style).
 struct TagExact {};
+// The thesis's table lookup (normal from the table, then P_i, P_j from Eq. 7.7 and d_n = (P_i - P_j).n).
+// table_contact_linearised (no Eq. 7.7) is not offered: its forces differ from the exact ones by 20-35 % at
+// delta_h = 1-4 % (against 3-15 % for table_contact), too much for a packing.
 struct TagTable {};
 
 constexpr int kMaxShapes = 2;  // one shape, or a binary mixture A (index 0) and B (index 1)
@@ -51,6 +54,13 @@ KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTable, const PairModels&
   if (!m.use_table[type]) return solve_common_normal(bi, bj, has_warm, warm_angle);
   if (type == 1) return table_contact_either_order(m.tables[1], bi, bj, ti == 1);
   return table_contact(m.tables[type], bi, bj);
+}
+
+// Whether a pair type's contacts go to the exact solver (which wants the previous normal as its warm start).
+KOKKOS_INLINE_FUNCTION bool uses_solver(TagExact, const PairModels&, int) { return true; }
+template <class Tag>
+KOKKOS_INLINE_FUNCTION bool uses_solver(Tag, const PairModels& m, int type) {
+  return m.use_table[type] == 0;
 }
 
 // Largest overlap and the number of contacts whose geometry could not be computed (a failed exact solve):
@@ -110,7 +120,8 @@ struct PairForce2DKernel {
       }
       const Vec2 n_old{hist(i, s, 0), hist(i, s, 1)};
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
-      const double warm = has_warm ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
+      const double warm =
+          has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
       const ContactGeometry g = pair_geometry(tag, models, ti, tj, bi, Body{sj.shape, sj.position, sj.angle},
                                               has_warm, warm);
       if (!g.ok()) {
@@ -160,7 +171,8 @@ struct ContactCount2DKernel {
       if (dot(d, d) >= reach * reach) continue;
       const Vec2 n_old{hist(i, s, 0), hist(i, s, 1)};
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
-      const double warm = has_warm ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
+      const double warm =
+          has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
       const ContactGeometry g = pair_geometry(tag, models, ti, tj, Body{si.shape, si.position, si.angle},
                                               Body{sj.shape, sj.position, sj.angle}, has_warm, warm);
       if (!g.ok()) {
