@@ -39,6 +39,7 @@ def main():
             "model": s["model"], "eta": sp["eta"], "alpha": sp["alpha"], "mu": s["parameters"]["mu"],
             "seed": s["seed"], "circularity": sp["circularity"], "particles": s["particles"],
             "packing_fraction": s["packing_fraction"], "coordination_number": s["coordination_number"],
+            "coordination_number_exact_geometry": s.get("coordination_number_exact_geometry"),
             "rattler_fraction": s["rattler_fraction"], "bed_height_D": s["bed_height_D"],
             "band_D": s["band_D"], "settled": s["settled"], "final_max_speed": s["final_max_speed"],
             "simulated_time_s": s["simulated_time_s"], "steps": s["steps"],
@@ -71,7 +72,8 @@ def main():
             "speedup_cpu_per_step": e_cpu / t_cpu,
             "speedup_wall_per_step": (e["simulation_wall_s"] / e["steps"]) / (r["simulation_wall_s"] / r["steps"]),
             "packing_fraction": {"table": r["packing_fraction"], "exact": e["packing_fraction"]},
-            "coordination_number": {"table": r["coordination_number"], "exact": e["coordination_number"]},
+            "coordination_number": {"table": r["coordination_number"], "exact": e["coordination_number"],
+                                    "table_bed_counted_exactly": r["coordination_number_exact_geometry"]},
         })
     result = {
         "benchmark": "superellipse packing (thesis 7.2.4, Table 7-3; issue 5 section 3)",

@@ -281,12 +281,12 @@ std::vector<std::array<double, 3>> SuperellipseDem2D::forces() const {
   return out;
 }
 
-std::vector<int> SuperellipseDem2D::contact_counts() const {
+std::vector<int> SuperellipseDem2D::contact_counts(bool exact_geometry) const {
   IntView count("se_contact_count", np_);
   const ParticleViews2D pv{x_, v_, w_, theta_, mass_v_, shape_};
   ContactCount2DKernel ck{pv, list_.neigh, list_.nnum, list_.hist, models_, count};
-  const int failures = setup_.method == ContactMethod::table ? launch_counts<TagTable>(ck, np_)
-                                                              : launch_counts<TagExact>(ck, np_);
+  const int failures = setup_.method == ContactMethod::table && !exact_geometry ? launch_counts<TagTable>(ck, np_)
+                                                                                 : launch_counts<TagExact>(ck, np_);
   if (failures > 0)
     throw std::runtime_error("superellipse DEM: " + std::to_string(failures) +
                              " contact(s) without a converged geometry while counting contacts");

@@ -62,7 +62,8 @@ class SuperellipseDem2D {
   // Host copies in tag order.
   std::vector<Particle2D> particles() const;
   std::vector<std::array<double, 3>> forces() const;  // fx, fy, torque_z of the last evaluation
-  std::vector<int> contact_counts() const;             // particle-particle contacts with d_n > 0
+  // Particle-particle contacts with d_n > 0, from the run's contact model or (exact_geometry) the exact solver.
+  std::vector<int> contact_counts(bool exact_geometry = false) const;
   double max_speed() const;
   double kinetic_energy() const;  // translational + rotational
 

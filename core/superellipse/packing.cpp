@@ -279,6 +279,9 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
   res.particles = sim.particles();
   const std::vector<int> contacts = sim.contact_counts();
   const PackAnalysis a = analyse_packing(spec, res.shapes, res.particles, contacts);
+  // The same bed counted with the exact solver: separates the table's effect on the structure from its effect on
+  // the count (a contact of d_n ~ 1e-3 D changes sign with an h_max error of that size).
+  const PackAnalysis a_exact = analyse_packing(spec, res.shapes, res.particles, sim.contact_counts(true));
 
   nlohmann::json species = nlohmann::json::array();
   for (int k = 0; k < nspecies; ++k)
@@ -319,6 +322,7 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
         {"discard_D", spec.discard}}},
       {"packing_fraction", a.packing_fraction},
       {"coordination_number", a.coordination_number},
+      {"coordination_number_exact_geometry", a_exact.coordination_number},
       {"rattler_fraction", a.rattler_fraction},
       {"particles_in_band", a.particles_in_band},
       {"bed_height_D", a.bed_height / D},
