@@ -19,6 +19,13 @@ int main(int argc, char** argv) {
 #ifdef SIEVELAB_HAVE_SUPERELLIPSE
   sievelab::cli::add_superellipse_command(app);
 #endif
+#ifdef SIEVELAB_HAVE_POROSITY
+  sievelab::cli::add_porosity_command(app);
+#endif
+#ifdef SIEVELAB_HAVE_RENDER
+  sievelab::cli::add_render_command(app);
+#endif
+  sievelab::cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

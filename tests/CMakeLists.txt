@@ -34,3 +34,10 @@ endif()
 if(TARGET sievelab_superellipse)
   add_subdirectory(superellipse)
 endif()
+if(TARGET sievelab_porosity)  # SIEVELAB_ENABLE_OPENVDB
+  add_subdirectory(porosity)
+endif()
+if(TARGET sievelab_render)  # SIEVELAB_ENABLE_OSMESA
+  add_subdirectory(render)
+endif()
+add_subdirectory(plot)

@@ -36,6 +36,17 @@ if(TARGET sievelab)
   add_test(NAME superellipse_cli_rejects_eta_le_1
            COMMAND sievelab superellipse contact --eta 1 --alpha 2 --theta 45 --phi 45)
   set_tests_properties(superellipse_cli_rejects_eta_le_1 PROPERTIES LABELS superellipse WILL_FAIL TRUE)
+  add_test(NAME superellipse_cli_pack_rejects_unknown_key
+           COMMAND sievelab superellipse pack ${CMAKE_CURRENT_SOURCE_DIR}/data/pack_unknown_key.toml
+                   --out superellipse_cli_pack_bad)
+  set_tests_properties(superellipse_cli_pack_rejects_unknown_key PROPERTIES LABELS superellipse
+                       PASS_REGULAR_EXPRESSION "pack_unknown_key.toml:4: unknown key 'box.heigth'")
+  # A tiny packing through the command line: it settles, analyses and reports (about 60 particles, 0.3 s).
+  add_test(NAME superellipse_cli_pack_small
+           COMMAND sievelab superellipse pack ${PROJECT_SOURCE_DIR}/scenarios/superellipse/packing_reduced.toml
+                   --width 5 --target-height 8 --fill-height 20 --max-time 0.3 --out superellipse_cli_pack_small)
+  set_tests_properties(superellipse_cli_pack_small PROPERTIES LABELS superellipse
+                       PASS_REGULAR_EXPRESSION "packing fraction 0\\.[6-9][0-9]*, coordination number [2-6]\\.")
   add_test(NAME superellipse_cli_rejects_bad_lambda
            COMMAND sievelab superellipse table --eta 2 --alpha 2 --lambda 1.5 --out superellipse_cli_bad.json)
   set_tests_properties(superellipse_cli_rejects_bad_lambda PROPERTIES LABELS superellipse WILL_FAIL TRUE)

@@ -1,0 +1,1 @@
+# Chart tests: filled in by the next commit.
