@@ -7,7 +7,9 @@ add_library(sievelab_core STATIC
   analysis.cpp
   scenes/settle.cpp
   run/scene_build.cpp
+  run/feeder.cpp
   run/percolation_tracker.cpp
+  run/screen_tracker.cpp
   run/run_directory.cpp
   run/scene_run.cpp
 )

@@ -314,7 +314,8 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
         for (int k = 0; k < nsinks; ++k) {
           const Sink& sk = dsinks(k);
           if (((sk.class_mask >> cls(i)) & 1u) == 0u) continue;
-          const double c = box.periodic[sk.axis] ? box.wrap(sk.axis, x(i, sk.axis)) : x(i, sk.axis);
+          const double c = !sk.in_deck_frame && box.periodic[sk.axis] ? box.wrap(sk.axis, x(i, sk.axis))
+                                                                      : sk.coordinate(x(i, 0), x(i, 1), x(i, 2));
           if (c < sk.below || c > sk.above) {
             hit(i) = k + 1;
             ++count;

@@ -28,10 +28,21 @@ struct SimOptions {
 
 // A region that removes the particles entering it: coordinate `axis` below `below` or above `above`, for
 // the classes whose bit is set in class_mask.
+// With `in_deck_frame`, the coordinate is the deck's local a, s or h (core/screen/deck_geometry.hpp) of
+// the deck at rest: "20 mm below the deck" or "past its discharge end" for an inclined deck.
 struct Sink {
   int axis = 2;
   double below = -1e300, above = 1e300;
   unsigned class_mask = ~0u;
+  bool in_deck_frame = false;
+  DeckGeometry deck;
+
+  KOKKOS_INLINE_FUNCTION double coordinate(double x, double y, double z) const {
+    if (!in_deck_frame) return axis == 0 ? x : (axis == 1 ? y : z);
+    double a, s, h;
+    deck.to_local(x - deck.origin[0], y - deck.origin[1], z - deck.origin[2], a, s, h);
+    return axis == 0 ? a : (axis == 1 ? s : h);
+  }
 };
 
 // A particle taken out by a sink, as it was when removed.

@@ -7,6 +7,8 @@
 //   removed.csv             every particle a sink took out (time, tag, class, sink, position, velocity)
 //   percolation_passes.csv  percolation scenes: every fine that passed (entry and exit times, v_p,i)
 //   percolation_dispersion.csv  the points of the Er fit (Eq. 3.7): r, ln(N0/(N0 − N)), r²
+//   screen_flows.csv        screen scenes: cumulative I, O, P and hold-up per sample, layer, segment, class
+//   screen_holdup.csv       screen scenes: particles on the decks, fed and products per sample and class
 //   checkpoint.svl          the state to resume from (while the run is not finished)
 //   error.json              why a run stopped with an error (the message, the time); no summary.json then
 #include <string>
@@ -25,6 +27,8 @@ struct RunPaths {
   std::string removed() const { return dir + "/removed.csv"; }
   std::string passes() const { return dir + "/percolation_passes.csv"; }
   std::string dispersion() const { return dir + "/percolation_dispersion.csv"; }
+  std::string screen_flows() const { return dir + "/screen_flows.csv"; }
+  std::string screen_holdup() const { return dir + "/screen_holdup.csv"; }
   std::string error() const { return dir + "/error.json"; }
   std::string xdmf() const { return dir + "/snapshots.xmf"; }
   std::string snapshots_dir() const { return dir + "/snapshots"; }

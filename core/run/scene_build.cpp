@@ -48,15 +48,38 @@ Wall make_wall(const SceneSpec& scene, const WallSpec& w, int material) {
   return wall;
 }
 
-// One seed per insertion, derived from the scene's seed (splitmix64 of seed and index).
-std::uint64_t insertion_seed(std::uint64_t seed, int index) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index + 1);
+// The deck of chapter 4.2.1.2 as a wall; its vibration along e_s and e_n (DeckVibrationSpec).
+Wall make_deck(const DeckSpec& d, int material) {
+  const double origin[3] = {d.origin[0], d.origin[1], d.origin[2]};
+  const DeckGeometry g =
+      make_deck_geometry(origin, d.inclination, d.length, d.thickness, d.aperture[0], d.aperture[1], d.bar);
+  Wall wall = deck_wall(g, material);
+  const DeckVibrationSpec& v = d.vibration;
+  if (v.frequency > 0 && (v.amplitude_along > 0 || v.amplitude_normal > 0)) {
+    set_vibration(wall, v.amplitude_along, v.frequency, {0, g.cos_t, -g.sin_t}, v.start);
+    set_second_vibration(wall, v.amplitude_normal, {0, g.sin_t, g.cos_t}, v.phase);
+  }
+  return wall;
+}
+
+}  // namespace
+
+std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (index + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
 
-}  // namespace
+std::vector<double> draw_radii(const ClassSpec& cls, int n, std::mt19937_64& rng) {
+  std::vector<double> radii(n, 0.5 * cls.diameter_min);
+  if (cls.diameter_max > cls.diameter_min)
+    for (auto& r : radii) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // uniform [0, 1), portable
+      r = 0.5 * (cls.diameter_min + u * (cls.diameter_max - cls.diameter_min));
+    }
+  return radii;
+}
 
 double class_time_step_rule(const SceneSpec& scene, const MaterialTable& materials) {
   SystemSpec probe;  // one particle of the smallest diameter of every class
@@ -82,12 +105,26 @@ BuiltScene build_scene(const SceneSpec& scene) {
     throw InputError(scene.file + ": " + std::to_string(scene.classes.size()) + " classes; at most " +
                      std::to_string(kMaxClasses) + " are supported");
   for (const auto& w : scene.walls) s.add_wall(make_wall(scene, w, scene.material_index(w.material)));
+  for (const auto& d : scene.decks) b.deck_walls.push_back(s.add_wall(make_deck(d, scene.material_index(d.material))));
+  for (std::size_t k = 0; k < scene.walls.size(); ++k)  // walls that move with a deck take its vibration
+    for (std::size_t d = 0; d < scene.decks.size(); ++d)
+      if (scene.walls[k].moves_with == scene.decks[d].name) {
+        const Wall& deck = s.walls[b.deck_walls[d]];
+        Wall& w = s.walls[k];
+        w.amplitude = deck.amplitude, w.frequency = deck.frequency, w.start_time = deck.start_time, w.dir = deck.dir;
+        w.amplitude2 = deck.amplitude2, w.phase2 = deck.phase2, w.dir2 = deck.dir2;
+      }
   for (const auto& k : scene.sinks) {
     Sink sink;
     sink.axis = k.axis;
     sink.below = k.below;
     sink.above = k.above;
     sink.class_mask = class_mask(scene, k.classes, k.where);
+    for (std::size_t d = 0; d < scene.decks.size(); ++d)
+      if (scene.decks[d].name == k.deck) {
+        sink.in_deck_frame = true;
+        sink.deck = s.walls[b.deck_walls[d]].deck;
+      }
     b.sinks.push_back(sink);
   }
   SimOptions& o = b.options;
@@ -107,13 +144,8 @@ std::vector<ParticleSpec> insertion_particles(const SceneSpec& scene, int index,
   if (cid < 0) throw InputError(ins.where.str() + ": unknown class '" + ins.class_name + "'");
   const ClassSpec& cls = scene.classes[cid];
   const int count = ins.count > 0 ? ins.count : cls.count;
-  std::mt19937_64 rng(insertion_seed(scene.seed, index));
-  std::vector<double> radii(count, 0.5 * cls.diameter_min);
-  if (cls.diameter_max > cls.diameter_min)
-    for (auto& r : radii) {
-      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // uniform [0, 1), portable
-      r = 0.5 * (cls.diameter_min + u * (cls.diameter_max - cls.diameter_min));
-    }
+  std::mt19937_64 rng(derived_seed(scene.seed, static_cast<std::uint64_t>(index)));
+  const std::vector<double> radii = draw_radii(cls, count, rng);
   std::vector<Sphere> existing(present.size());
   for (std::size_t i = 0; i < present.size(); ++i) existing[i] = {present.x[i], present.radius[i]};
   DomainBounds domain{scene.lo, scene.hi, scene.periodic};

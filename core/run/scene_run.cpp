@@ -14,7 +14,9 @@
 #include "core/io/archive.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/progress.hpp"
+#include "core/run/feeder.hpp"
 #include "core/run/percolation_tracker.hpp"
+#include "core/run/screen_tracker.hpp"
 #include "core/run/run_directory.hpp"
 #include "core/run/scene_build.hpp"
 #include "core/version.hpp"
@@ -89,10 +91,14 @@ struct DriverState {
   }
 };
 
-void write_series(const RunPaths& p, const DriverState& st, const PercolationTracker* perc) {
+void write_series(const RunPaths& p, const DriverState& st, const PercolationTracker* perc, const ScreenTracker* screen) {
   if (perc) {
     write_file_atomic(p.passes(), perc->passes_csv());
     write_file_atomic(p.dispersion(), perc->dispersion_csv());
+  }
+  if (screen) {
+    write_file_atomic(p.screen_flows(), screen->flows_csv());
+    write_file_atomic(p.screen_holdup(), screen->holdup_csv());
   }
   std::ostringstream o;
   o << "# observer samples; units: s, -, J, -, -\nt_s,particles,kinetic_energy_J,removed_total,percolated_total\n";
@@ -142,6 +148,10 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
   Simulation sim(built.system, built.options);
   std::optional<PercolationTracker> perc;
   if (scene.percolation.enabled) perc.emplace(scene);
+  std::optional<ScreenTracker> screen;
+  if (scene.screen.enabled) screen.emplace(scene, built);
+  std::vector<Feeder> feeders;
+  for (std::size_t k = 0; k < scene.feeds.size(); ++k) feeders.emplace_back(scene, static_cast<int>(k));
 
   const double dt = sim.dt();
   const long total = static_cast<long>(std::ceil(scene.duration / dt - 1e-9));
@@ -166,6 +176,15 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
       }
       ++st.next_insert;
     }
+    for (Feeder& f : feeders) {
+      const auto ps = f.due(sim.time(), sim.snapshot());
+      if (ps.empty()) continue;
+      const int first = sim.add_particles(ps);
+      if (!screen) continue;
+      std::vector<int> tags(ps.size()), cls(ps.size());
+      for (std::size_t i = 0; i < ps.size(); ++i) tags[i] = first + static_cast<int>(i), cls[i] = ps[i].class_id;
+      screen->on_fed(tags, cls, sim.time());
+    }
   };
   auto snapshot = [&]() {
     if (!scene.outputs.snapshots) return;
@@ -181,8 +200,12 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     w.put_string("driver", copy.to_json().dump());
     w.put_string("scene", scene.resolved_json);
     if (perc) w.put_string("percolation", perc->state().dump());
+    if (screen) w.put_string("screen", screen->state().dump());
+    nlohmann::json fs = nlohmann::json::array();
+    for (const Feeder& f : feeders) fs.push_back(f.state());
+    w.put_string("feeders", fs.dump());
     write_file_atomic(paths.checkpoint(), w.bytes());
-    write_series(paths, st, perc ? &*perc : nullptr);
+    write_series(paths, st, perc ? &*perc : nullptr, screen ? &*screen : nullptr);
   };
 
   if (opt.resume) {
@@ -193,12 +216,16 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     sim.load_state(r);
     st.from_json(nlohmann::json::parse(r.string("driver")));
     if (perc) perc->restore(nlohmann::json::parse(r.string("percolation")));
+    if (screen) screen->restore(nlohmann::json::parse(r.string("screen")));
+    const nlohmann::json fs = nlohmann::json::parse(r.string("feeders"));
+    for (std::size_t k = 0; k < feeders.size(); ++k) feeders[k].restore(fs.at(k));
     if (opt.progress) std::cerr << "sievelab run: resuming at t = " << sim.time() << " s (step " << sim.steps() << ")\n";
   } else {
     // Later insertions are tried once now, into an empty domain, so that particles that cannot fit their
     // region are reported before the run rather than when their time comes.
     for (std::size_t k = 0; k < scene.inserts.size(); ++k)
       if (insert_step[k] > 0) insertion_particles(scene, static_cast<int>(k), HostSnapshot{});
+    for (const Feeder& f : feeders) f.check();
     insert_due();
     snapshot();
   }
@@ -217,8 +244,10 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     ++st.ticks;
     const double t = sim.time();
     if (perc && perc->released()) perc->on_sample(sim.snapshot(), t);
+    if (screen) screen->on_sample(sim.snapshot(), t);
     const auto removed = sim.apply_sinks(built.sinks);
     if (perc) perc->on_removed(removed, t);
+    if (screen) screen->on_removed(removed, t);
     st.removed.insert(st.removed.end(), removed.begin(), removed.end());
     insert_due();
     st.series.push_back({t, sim.size(), sim.kinetic_energy(), static_cast<long>(st.removed.size()),
@@ -245,7 +274,7 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
   }
   Kokkos::fence();
   snapshot();
-  write_series(paths, st, perc ? &*perc : nullptr);
+  write_series(paths, st, perc ? &*perc : nullptr, screen ? &*screen : nullptr);
   const double wall = st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
 
   nlohmann::json j;
@@ -279,6 +308,12 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     const int cp = scene.class_index(scene.percolation.percolating_class);
     p["size_ratio_d_over_D"] = 0.5 * (scene.classes[cp].diameter_min + scene.classes[cp].diameter_max) / D;
     for (auto it = p.begin(); it != p.end(); ++it) j[it.key()] = it.value();  // top-level keys scripts rely on
+  }
+  if (screen) {
+    const nlohmann::json r = screen->results(sim.time());
+    for (auto it = r.begin(); it != r.end(); ++it) j[it.key()] = it.value();
+    j["outputs"]["screen_flows"] = "screen_flows.csv";
+    j["outputs"]["screen_holdup"] = "screen_holdup.csv";
   }
   if (scene.segregation.enabled) {
     const HostSnapshot h = sim.snapshot();

@@ -4,6 +4,8 @@ pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(sievelab_scene STATIC
   scene_spec.cpp
   scene_file.cpp
+  toml_fields.cpp
+  screen_parts.cpp
   insertion.cpp
 )
 target_include_directories(sievelab_scene PUBLIC ${PROJECT_SOURCE_DIR})

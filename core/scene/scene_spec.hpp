@@ -42,7 +42,7 @@ struct ClassSpec {
   int id = 0;  // class_id on every particle of the class: classes sorted by name, 0, 1, ...
   std::string material;
   double diameter_min = 0, diameter_max = 0;  // equal for one diameter; uniform in [min, max] otherwise
-  int count = 0;                              // particles of the class (placed by the insertions)
+  int count = 0;  // particles of the class placed by the insertions; 0 for a class that only feeders bring
   SourceRef where;
 };
 
@@ -92,16 +92,74 @@ struct WallSpec {
   double radius = 0;
   double axial_min = -1e300, axial_max = 1e300;
   VibrationSpec vibration;
+  std::string moves_with;  // a deck name: the wall vibrates with that deck (the back plate of a screen)
   SourceRef where;
 };
 
 // Removes particles whose coordinate along `axis` falls below `below` (or rises above `above`); removed
-// particles are recorded (time, position, class) in the run's outputs.
+// particles are recorded (time, position, class) in the run's outputs. With `deck`, the coordinate is
+// that deck's a, s or h ("x", "y", "z"): below = -0.02 on "z" is 20 mm under its top face.
 struct SinkSpec {
   std::string name;
   int axis = 2;  // 0, 1, 2 for "x", "y", "z"
   double below = -1e300, above = 1e300;
   std::vector<std::string> classes;  // empty: all
+  std::string deck;  // non-empty: axis and bounds in this deck's frame (x, y, z = a, s, h) at rest
+  SourceRef where;
+};
+
+// A perforated screen deck (core/screen/deck_geometry.hpp for its frame and aperture layout). Decks form
+// layers: the decks of one layer follow each other along the material's path (`order` 1, 2, ...: a banana
+// screen's two inclinations, or the two separately vibrated decks of a varied-vibration screen), and each
+// deck is divided into `segments` of equal length, numbered along the layer.
+struct DeckVibrationSpec {
+  // Along the deck (e_s) and normal to it (e_n), at one frequency: A_s·sin(2πf(t − start)) along e_s plus
+  // A_n·sin(2πf(t − start) + phase) along e_n. The thesis (Table 4-2: "sinusoidal, both along y and z")
+  // gives one amplitude, so both components default to `amplitude`, in phase.
+  double amplitude_along = 0, amplitude_normal = 0;
+  double phase = 0;  // rad (scene files give phase_deg)
+  double frequency = 0, start = 0;
+};
+
+struct DeckSpec {
+  std::string name;
+  std::string material;
+  std::string layer = "top";
+  int order = 1;
+  int segments = 4;
+  std::array<double, 3> origin{0, 0, 0};  // top face at the feed end, a = 0
+  double inclination = 0;                 // rad (scene files give inclination_deg)
+  double length = 0, thickness = 0;
+  std::array<double, 2> aperture{0, 0};   // across (x), along the deck
+  double bar = 0;
+  DeckVibrationSpec vibration;
+  SourceRef where;
+};
+
+// A feeder: particles of each class at a rate (particles per second), inserted without overlap in a
+// region every `interval` seconds from `start` to `stop` (Table 4-5 feeds).
+struct FeedRate {
+  std::string class_name;
+  double rate = 0;  // 1/s
+};
+struct FeedSpec {
+  std::string name;
+  std::vector<FeedRate> rates;  // sorted by class name
+  RegionSpec region;
+  std::array<double, 3> velocity{0, 0, 0};
+  double start = 0, stop = 1e300, interval = 0.01;
+  SourceRef where;
+};
+
+// The screen observer (chapters 4–6): per-segment flows I, O, P (Eq. 4.6, 4.7; Eq. 5.7–5.10 for a
+// second layer), hold-up, partition curve, steady/choked judgement over a window at the end of the run.
+struct ScreenSpec {
+  bool enabled = false;
+  std::vector<std::string> layers;  // top to bottom; the layers of the decks
+  double window = 0;                // s at the end of the run the averages are taken over; 0: a third of it
+  double tolerance = 0.1;           // steady: |feed − (underflow + overflow)| <= tolerance·feed + 3 Poisson σ
+  double choke_fraction = 0.05;     // choked: hold-up growing by more than this fraction of the feed rate
+  double cut_size = 0;              // m, for the efficiencies of Eq. 2.1–2.5; 0: the top layer's smallest aperture
   SourceRef where;
 };
 
@@ -155,9 +213,12 @@ struct SceneSpec {
   std::vector<InsertSpec> inserts;  // sorted by (time, name)
   std::vector<WallSpec> walls;      // sorted by name
   std::vector<SinkSpec> sinks;      // sorted by name
+  std::vector<DeckSpec> decks;      // sorted by name
+  std::vector<FeedSpec> feeds;      // sorted by name
   OutputSpec outputs;
   PercolationSpec percolation;
   SegregationSpec segregation;
+  ScreenSpec screen;
 
   // The whole scene after includes and overrides, as JSON (summary.json echoes it as "parameters").
   std::string resolved_json;

@@ -1,4 +1,4 @@
-add_executable(sievelab_analyses_tests test_percolation.cpp test_segregation.cpp)
+add_executable(sievelab_analyses_tests test_percolation.cpp test_segregation.cpp test_screen.cpp)
 target_include_directories(sievelab_analyses_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_analyses_tests PRIVATE sievelab_analyses GTest::gtest_main sievelab_warnings)
 gtest_discover_tests(sievelab_analyses_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS analyses)

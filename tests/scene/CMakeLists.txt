@@ -1,4 +1,4 @@
-add_executable(sievelab_scene_tests test_scene_file.cpp test_insertion.cpp)
+add_executable(sievelab_scene_tests test_scene_file.cpp test_insertion.cpp test_screen_parts.cpp)
 target_include_directories(sievelab_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(sievelab_scene_tests PRIVATE ${SIEVELAB_TEST_GENERATED_INCLUDE})
 target_link_libraries(sievelab_scene_tests PRIVATE sievelab_scene GTest::gtest_main sievelab_warnings)

@@ -344,7 +344,7 @@ TEST(SceneErrors, WrongType) {
 
 TEST(SceneErrors, MissingRequired) {
   EXPECT_THAT(parse_error(with("count = 100", "")),
-              HasSubstr(at_line("[classes.bed]") + " classes.bed.count: required key missing from [classes.bed]"));
+              HasSubstr(at_line("[classes.bed]") + " classes.bed.count: required: class \"bed\" is placed by insert.bed"));
   EXPECT_THAT(parse_error(with("[contact.default]\ngamma_n = 0.3", "")),
               HasSubstr("inline.toml: contact: required key missing from the top level"));
   EXPECT_THAT(parse_error(with("diameter = 0.01", "")),
