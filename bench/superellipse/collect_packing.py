@@ -51,6 +51,19 @@ def main():
             "parameters": s["parameters"],
         })
     table = [r for r in rows if r["model"] == "table"]
+    # The grid scene's bed height (the most common target); speed-up runs use a lower bed and are left out.
+    heights = [r["parameters"]["target_height_D"] for r in table]
+    grid_height = max(set(heights), key=heights.count) if heights else None
+    # One row per grid case: where a case ran twice (max_time 1.5 s and 0.8 s), keep the 0.8 s run, which the
+    # rest of the grid used.
+    best = {}
+    for r in table:
+        if r["parameters"]["target_height_D"] != grid_height:
+            continue
+        k = (r["eta"], r["alpha"], r["mu"], r["seed"])
+        if k not in best or r["parameters"]["max_time"] < best[k]["parameters"]["max_time"]:
+            best[k] = r
+    table = list(best.values())
     cn_by_mu = defaultdict(list)
     for r in table:
         cn_by_mu[r["mu"]].append(r["coordination_number"])
@@ -88,6 +101,18 @@ def main():
     with open(out, "w") as f:
         json.dump(result, f, indent=1, sort_keys=False)
         f.write("\n")
+    # The grid as CSV for plot_packing.gp: table runs of the grid scene only (no speed-up or check runs).
+    csv_path = os.path.splitext(out)[0] + ".csv"
+    with open(csv_path, "w") as f:
+        f.write("eta,alpha,mu,circularity,particles,packing_fraction,coordination_number,"
+                "coordination_number_exact_geometry,settled,simulated_time_s\n")
+        for r in sorted(table, key=lambda r: (r["eta"], r["mu"], r["alpha"])):
+            if r["parameters"]["target_height_D"] != grid_height:
+                continue
+            cne = r["coordination_number_exact_geometry"]
+            f.write(f"{r['eta']},{r['alpha']},{r['mu']},{r['circularity']:.6f},{r['particles']},"
+                    f"{r['packing_fraction']:.6f},{r['coordination_number']:.6f},"
+                    f"{'' if cne is None else f'{cne:.6f}'},{int(r['settled'])},{r['simulated_time_s']:.3f}\n")
 
 
 if __name__ == "__main__":
