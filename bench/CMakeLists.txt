@@ -9,3 +9,4 @@ endif()
 if(TARGET sievelab_superellipse)
   add_subdirectory(superellipse)
 endif()
+add_subdirectory(render)  # pictures and porosity (issue 7); empty without OSMesa and OpenVDB

@@ -26,6 +26,7 @@ struct PorosityArgs {
   long frame = -1;
   double voxel = 0, voxels_per_radius = 8, radius = 0;
   std::uint64_t monte_carlo = 0;
+  double max_voxels = 2.5e8;
   bool no_cross_check = false;
 };
 
@@ -60,6 +61,7 @@ void run_porosity(const PorosityArgs& a) {
   po.voxel = a.voxel;
   po.voxels_per_radius = a.voxels_per_radius;
   po.levelset_cross_check = !a.no_cross_check;
+  po.max_band_voxels = a.max_voxels;
   if (!a.profile.empty()) {
     if (a.profile != "x" && a.profile != "y" && a.profile != "z")
       throw InputError("--profile: expected x, y or z (got '" + a.profile + "')");
@@ -112,6 +114,8 @@ void add_porosity_command(CLI::App& app) {
   cmd->add_option("--frame", a->frame, "frame index of time-dependent elements (default -1: the last)");
   cmd->add_option("--out", a->out, "CSV file (default: SNAPSHOT without .h5 + _porosity.csv)");
   cmd->add_option("--monte-carlo", a->monte_carlo, "also estimate the solid fraction from this many random points");
+  cmd->add_option("--max-voxels", a->max_voxels, "refuse grids with more narrow-band voxels (2.5e8, about 2 GB)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-cross-check", a->no_cross_check, "skip OpenVDB's levelSetVolume cross-check");
   cmd->callback([a]() { run_porosity(*a); });
 }

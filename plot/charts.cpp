@@ -26,7 +26,7 @@ std::string axis_labels(const ChartOptions& o, const std::string& x, const std::
 }
 
 std::string title(const ChartOptions& o, const std::string& fallback) {
-  return "set title " + gp_quote(pick(o.title, fallback)) + " noenhanced\n";
+  return "set title " + gp_quote(pick(o.title, fallback)) + "\n";
 }
 
 // Rows grouped by the text of column g (in order of first appearance), each as "x,y[,z]" lines.
@@ -191,9 +191,9 @@ Chart af_contour_chart(const CsvTable& t, const ChartOptions& o) {
   std::ostringstream g;
   g << title(o, label_for(z) + " over amplitude and frequency") << axis_labels(o, x, y);
   g << "set cblabel " << gp_quote(pick(o.zlabel, label_for(z))) << "\n";
-  g << "set view map\nset pm3d map interpolate 4,4\nset contour base\nset cntrparam bspline\n";
+  g << "set view map\nset pm3d map interpolate 4,4\nset autoscale xfix\nset autoscale yfix\nset contour base\nset cntrparam bspline\n";
   g << (o.levels.empty() ? "set cntrparam levels auto 8\n" : "set cntrparam levels discrete " + levels_text(o.levels) + "\n");
-  g << "set cntrlabel format '%.3g' font ',9' start 5 interval 40\nset palette viridis\nset key off\n";
+  g << "set cntrlabel format '%.3g' font ',9' start 5 interval 40\nset palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\nset key off\n";
   g << "splot 'grid.csv' using 1:2:3 with pm3d notitle, '' using 1:2:3 with lines nosurface lc 'black' notitle, "
        "'' using 1:2:3 with labels nosurface notitle\n";
   c.script = g.str();
@@ -226,7 +226,7 @@ Chart feed_threshold_chart(const CsvTable& t, const ChartOptions& o) {
   c.data = {{"grid.csv", grid_data(t, t.column(x), t.column(y), t.column(z), "threshold contour")}};
   std::ostringstream g;
   g << title(o, "Feed threshold: " + label_for(z) + " = " + levels_text(o.levels)) << axis_labels(o, x, y);
-  g << "set view map\nunset surface\nset contour base\nset cntrparam bspline\nset cntrparam levels discrete "
+  g << "set view map\nunset surface\nset autoscale xfix\nset autoscale yfix\nset contour base\nset cntrparam bspline\nset cntrparam levels discrete "
     << levels_text(o.levels) << "\nset grid\nset key outside right top\n";
   g << "splot 'grid.csv' using 1:2:3 with lines lw 2 title " << gp_quote(pick(o.zlabel, z)) << " noenhanced\n";
   c.script = g.str();

@@ -159,11 +159,18 @@ PorosityResult compute_porosity(const SphereSet& spheres, const PorosityOptions&
   const double rmin = *std::min_element(spheres.radius.begin(), spheres.radius.end());
   r.voxel = options.voxel > 0 ? options.voxel : rmin / options.voxels_per_radius;
   r.min_radius_voxels = rmin / r.voxel;
-  // A rough count of the voxels the band and the interior tiles need; refuse what cannot fit.
-  const double region_voxels = r.region.volume() / std::pow(r.voxel, 3);
-  if (region_voxels > 2e10)
-    throw InputError("voxel size " + std::to_string(r.voxel) + " m gives " + std::to_string(region_voxels) +
-                     " voxels in the box; choose a larger --voxel");
+  // The narrow band holds about 4 pi (r/dx)^2 * 2 * half-width voxels per sphere (4 bytes each, in the
+  // level set and again in the fog volume); refuse grids that would not fit in a few GB of memory.
+  double band_voxels = 0;
+  for (double radius : all.radius) band_voxels += 4 * M_PI * std::pow(radius / r.voxel, 2) * 2 * kHalfWidth;
+  if (band_voxels > options.max_band_voxels) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "voxel size " << r.voxel << " m would need about " << band_voxels << " voxels (" << band_voxels * 8 / 1e9
+      << " GB); give a larger --voxel (about " << r.voxel * std::sqrt(band_voxels / options.max_band_voxels)
+      << " m fits) or raise the limit";
+    throw InputError(m.str());
+  }
 
   openvdb::initialize();
   FloatGrid::Ptr sdf = FloatGrid::create(static_cast<float>(kHalfWidth * r.voxel));

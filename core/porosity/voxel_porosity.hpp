@@ -30,6 +30,7 @@ struct PorosityOptions {
   int profile_axis = -1;               // 0, 1, 2 for x, y, z; -1: no profile
   int slices = 0;                      // slices of the profile
   bool levelset_cross_check = true;    // also compute OpenVDB's levelSetVolume of the clipped level set
+  double max_band_voxels = 2.5e8;      // refuse finer grids (about 2 GB for the level set and the fog volume)
 };
 
 struct Slice {

@@ -144,6 +144,9 @@ TEST(VoxelPorosity, BadInputIsAnError) {
   o = PorosityOptions{};
   o.region = {{0, 0, 0}, {1, -1, 1}};
   EXPECT_NE(test::error_message([&] { compute_porosity(s, o); }).find("hi > lo"), std::string::npos);
+  o = PorosityOptions{};
+  o.max_band_voxels = 1000;  // a sphere of 8 voxels' radius needs about 3200
+  EXPECT_NE(test::error_message([&] { compute_porosity(s, o); }).find("give a larger --voxel"), std::string::npos);
   s.has_box = false;
   s.box = {};
   EXPECT_NE(test::error_message([&] { compute_porosity(s, PorosityOptions{}); }).find("give --box"), std::string::npos);
