@@ -460,6 +460,7 @@ void Simulation::compute_forces(double history_dt) {
     wk.time = time_;
     wk.dt = history_dt;
     wk.nwalls = nwalls_;
+    if (moving_) wk.set_motion(spec_.walls.data(), nwalls_);
     max_ratio = std::max(max_ratio, reduce_max_walls(wk, np_, friction_, rolling_, moving_));
   }
   if (max_ratio > opt_.max_overlap_ratio) check_overlap(max_ratio);

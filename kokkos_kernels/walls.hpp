@@ -65,11 +65,15 @@ struct Wall {
   // Overlaps δ[k] (> 0 in contact) and unit normals n[k] (from the wall towards the centre c) of the
   // nslots() contact slots; a slot not in contact gets δ <= 0.
   KOKKOS_INLINE_FUNCTION void contacts(Vec3 c, double r, double t, double* delta, Vec3* normal) const {
+    contacts_displaced(c, r, offset(t), delta, normal);
+  }
+  // The same with the wall displaced by `off` (its offset at the current time, computed once per step).
+  KOKKOS_INLINE_FUNCTION void contacts_displaced(Vec3 c, double r, Vec3 off, double* delta, Vec3* normal) const {
     if (type == static_cast<int>(WallType::Deck)) {
-      deck_contacts(c - (p + offset(t)), r, delta, normal);
+      deck_contacts(c - (p + off), r, delta, normal);
       return;
     }
-    delta[0] = overlap(c, r, t, normal[0]);
+    delta[0] = overlap_displaced(c, r, off, normal[0]);
   }
 
   // The largest overlap of any slot (and its normal): what overlap limits and contact counts look at.
@@ -86,7 +90,10 @@ struct Wall {
 
   // Smooth walls (one slot): overlap δ (> 0 in contact) and the unit normal from the wall to the centre c.
   KOKKOS_INLINE_FUNCTION double overlap(Vec3 c, double r, double t, Vec3& normal) const {
-    const Vec3 q = c - (p + offset(t));
+    return overlap_displaced(c, r, offset(t), normal);
+  }
+  KOKKOS_INLINE_FUNCTION double overlap_displaced(Vec3 c, double r, Vec3 off, Vec3& normal) const {
+    const Vec3 q = c - (p + off);
     if (type == static_cast<int>(WallType::Plane)) {
       normal = n;
       return r - dot(q, n);
@@ -113,10 +120,11 @@ struct Wall {
 
   // Deck slots for a centre at q from the deck's (moving) origin; see the comment at the top.
   KOKKOS_INLINE_FUNCTION void deck_contacts(Vec3 q, double r, double* delta, Vec3* normal) const {
-    for (int k = 0; k < kMaxWallSlots; ++k) delta[k] = -1.0;
+    for (int k = 0; k < kMaxWallSlots; ++k) delta[k] = -1.0, normal[k] = {0, 0, 0};
     const DeckGeometry& g = deck;
     double a, s, h;
     g.to_local(q.x, q.y, q.z, a, s, h);
+    if (h > r || h < -g.thickness - r) return;  // clear of the plate (most particles: bed and flight)
     const double hc = h < -g.thickness ? -g.thickness : (h > 0.0 ? 0.0 : h);  // h clamped to the plate
     const double dh = h - hc;
     double a_lo = 0, s_lo = 0;
@@ -156,6 +164,13 @@ struct Wall {
 template <bool Friction, bool Rolling, bool Moving>
 struct TagWall {};
 
+// A wall's displacement and velocity at the current time: the same for every particle, so computed once
+// per step on the host (sin and cos per particle and wall otherwise dominate a screen's step).
+struct WallMotion {
+  Vec3 offset{0, 0, 0}, velocity{0, 0, 0};
+};
+constexpr int kMaxMotionWalls = 16;  // walls beyond these compute their motion per particle
+
 // Particle–wall forces, one thread per particle, each looping over the (few) walls.
 struct WallForceKernel {
   using value_type = double;  // the reduced largest overlap ratio
@@ -168,6 +183,12 @@ struct WallForceKernel {
   View<PairCoeffs**> coeffs;  // (particle material, wall material)
   double time = 0, dt = 0;
   int nwalls = 0;
+  WallMotion motion[kMaxMotionWalls];  // of walls 0 .. kMaxMotionWalls − 1 at `time` (set_motion)
+
+  void set_motion(const Wall* host_walls, int n) {
+    for (int k = 0; k < n && k < kMaxMotionWalls; ++k)
+      motion[k] = {host_walls[k].offset(time), host_walls[k].velocity(time)};
+  }
 
   template <bool Friction, bool Rolling, bool Moving>
   KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int i,
@@ -181,7 +202,9 @@ struct WallForceKernel {
       if (!wall.acts_on(scene(i), class_id(i))) continue;
       double deltas[kMaxWallSlots];
       Vec3 normals[kMaxWallSlots];
-      wall.contacts(xi, ri, Moving ? time : -1.0, deltas, normals);
+      const bool cached = k < kMaxMotionWalls;
+      const Vec3 off = !Moving ? Vec3{0, 0, 0} : (cached ? motion[k].offset : wall.offset(time));
+      wall.contacts_displaced(xi, ri, off, deltas, normals);
       for (int slot = 0; slot < wall.nslots(); ++slot) {
       const int hs = wall.slot + slot;
       const double delta = deltas[slot];
@@ -196,7 +219,7 @@ struct WallForceKernel {
       const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
       const Vec3 wi = load(w, i);
       const PairCoeffs c = coeffs(material(i), wall.material);
-      const Vec3 vw = Moving ? wall.velocity(time) : Vec3{0, 0, 0};
+      const Vec3 vw = !Moving ? Vec3{0, 0, 0} : (cached ? motion[k].velocity : wall.velocity(time));
       const Vec3 vrel = vi - vw - ri * cross(wi, n);
       const double vn = dot(vrel, n);
       const double fn = normal_force(c, ri, mass(i), delta, vn);
