@@ -2,6 +2,7 @@
 // gnuplot (plot/charts.hpp lists the kinds and the columns each reads).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -37,6 +38,10 @@ std::vector<double> parse_levels(const std::string& s) {
 }
 
 void run_plot(PlotArgs& a) {
+  const std::vector<std::string> kinds = plot::chart_kinds();
+  if (std::find(kinds.begin(), kinds.end(), a.kind) == kinds.end())
+    throw InputError("unknown chart '" + a.kind + "' (known: partition, vp-vb, af-contour, choking, feed-threshold, "
+                     "speed-accuracy)");
   if (!a.levels.empty()) a.o.levels = parse_levels(a.levels);
   plot::Chart chart;
   if (a.kind == "partition") {

@@ -95,6 +95,7 @@ Source open_source(const RenderArgs& a, bool all_frames) {
 }
 
 void print_range(const render::SnapshotDrawing& d, const render::ColorSpec& c) {
+  for (const std::string& w : d.warnings) std::cerr << "sievelab render: warning: " << w << "\n";
   if (c.by != "class")
     std::cout << "  colour: " << c.by << " on " << c.map << ", " << d.range.first << " .. " << d.range.second
               << (d.unit.empty() ? "" : " " + d.unit) << "\n";

@@ -17,6 +17,7 @@ add_library(sievelab_render STATIC
   run_frames.cpp
   video_writer.cpp
   superellipse_outlines.cpp
+  deck_mesh.cpp
 )
 target_include_directories(sievelab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_render PUBLIC nlohmann_json::nlohmann_json sievelab_io

@@ -55,7 +55,8 @@ Camera camera_preset(const std::string& name, const Bounds& b, double aspect) {
     Camera c;
     c.orthographic = true;
     c.target = t;
-    c.eye = {b.lo[0] - 2 * std::max({ext[0], ext[1], ext[2]}), t[1], t[2]};
+    // From +x looking towards -x: +y (the feed end at y = 0 towards the discharge) runs left to right.
+    c.eye = {b.hi[0] + 2 * std::max({ext[0], ext[1], ext[2]}), t[1], t[2]};
     c.ortho_height = 1.05 * std::max(ext[2], ext[1] / aspect);
     return c;
   }

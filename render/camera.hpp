@@ -28,7 +28,7 @@ struct Camera {
 };
 
 // Presets: "packing-box" (three-quarter view from above), "bed-cutaway" (side view of a bed with the
-// front half removed), "screen-side" (orthographic side view along x, for a deck along y), "top"
+// front half removed), "screen-side" (orthographic side view from +x, +y to the right: a deck along y), "top"
 // (orthographic, from above). InputError for another name.
 Camera camera_preset(const std::string& name, const Bounds& bounds, double aspect);
 std::vector<std::string> camera_preset_names();

@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "render/colormap.hpp"
+#include "render/deck_mesh.hpp"
 #include "render/wall_mesh.hpp"
 
 namespace sievelab::render {
@@ -12,6 +13,7 @@ namespace {
 
 const Rgb kWallColor{0.72f, 0.74f, 0.78f};
 const Rgb kBoxColor{0.45f, 0.45f, 0.45f};
+const Rgb kDeckColor{0.50f, 0.53f, 0.58f};
 
 double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -149,6 +151,16 @@ SnapshotDrawing draw_snapshot(const ParticleFrame& f, const nlohmann::json& para
       }
   }
   if (parameters.is_object() && parameters.contains("walls")) add_walls(d.list, parameters["walls"], d.bounds, f.time);
+  if (parameters.is_object() && parameters.contains("deck")) {
+#ifdef SIEVELAB_RENDER_HAS_DECK
+    for (const auto& [name, deck] : parameters["deck"].items()) {
+      const DeckGeometry g = deck_from_json(name, deck);
+      add_deck(d.list.triangles, g, d.bounds.lo[0], d.bounds.hi[0], deck_offset(g, deck, f.time), kDeckColor);
+    }
+#else
+    d.warnings.push_back("this build has no deck geometry (core/screen/deck_geometry.hpp): decks not drawn");
+#endif
+  }
   if (box_lines) add_box_lines(d.list.lines, d.bounds, kBoxColor);
   return d;
 }

@@ -2,7 +2,8 @@
 // What to draw for a sievelab snapshot: its spheres, coloured by size class, speed or a per-particle
 // field, and the walls of its scene (planes, rectangles, cylinders, at their vibrated position at the
 // snapshot's time) taken from the resolved scene a run directory's summary.json records under
-// "parameters"; the domain box as thin lines.
+// "parameters"; the perforated decks of screen scenes ([deck.<name>], render/deck_mesh.hpp); the domain
+// box as thin lines.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -28,6 +29,7 @@ struct SnapshotDrawing {
   Bounds particle_bounds;               // the box around the spheres (camera presets fit it); domain if none
   std::pair<double, double> range{0, 0};  // the value range mapped (fields only)
   std::string unit;                      // of the field
+  std::vector<std::string> warnings;     // parts of the scene that could not be drawn
 };
 
 // Throws InputError for an unknown colouring, a bad range or malformed wall parameters (naming the wall).
