@@ -83,21 +83,6 @@ std::string levels_text(const std::vector<double>& levels) {
   return s;
 }
 
-std::vector<double> json_numbers(const nlohmann::json& j, const char* key, const std::string& source) {
-  if (!j.contains(key) || !j[key].is_array()) throw InputError(source + ": no array '" + key + "'");
-  std::vector<double> v;
-  for (const auto& x : j[key]) {
-    if (!x.is_number()) throw InputError(source + ": '" + key + "' holds a value that is not a number");
-    v.push_back(x.get<double>());
-  }
-  return v;
-}
-
-double json_number(const nlohmann::json& j, const char* key, const std::string& source) {
-  if (!j.contains(key) || !j[key].is_number()) throw InputError(source + ": no number '" + key + "'");
-  return j[key].get<double>();
-}
-
 }  // namespace
 
 std::vector<std::string> chart_kinds() {
@@ -131,29 +116,54 @@ std::string label_for(const std::string& c) {
 }
 
 Chart partition_chart(const nlohmann::json& s, const std::string& source, const ChartOptions& o) {
-  const std::vector<double> d = json_numbers(s, "classes_mm", source), p = json_numbers(s, "partition", source);
-  if (d.size() != p.size() || d.empty())
+  // Classes without particles have a null partition number (no point); null cut sizes are not reached by
+  // the curve (not marked).
+  if (!s.contains("classes_mm") || !s["classes_mm"].is_array()) throw InputError(source + ": no array 'classes_mm'");
+  if (!s.contains("partition") || !s["partition"].is_array()) throw InputError(source + ": no array 'partition'");
+  const nlohmann::json &dj = s["classes_mm"], &pj = s["partition"];
+  if (dj.size() != pj.size() || dj.empty())
     throw InputError(source + ": classes_mm and partition must be non-empty and of the same length (" +
-                     std::to_string(d.size()) + " and " + std::to_string(p.size()) + ")");
-  const double d25 = json_number(s, "d25_mm", source), d50 = json_number(s, "d50_mm", source),
-               d75 = json_number(s, "d75_mm", source);
-  const double ep = s.contains("ep_mm") && s["ep_mm"].is_number() ? s["ep_mm"].get<double>() : 0.5 * (d75 - d25);
+                     std::to_string(dj.size()) + " and " + std::to_string(pj.size()) + ")");
+  std::vector<double> d, p;
+  for (std::size_t i = 0; i < dj.size(); ++i) {
+    if (!dj[i].is_number()) throw InputError(source + ": classes_mm[" + std::to_string(i) + "] is not a number");
+    if (pj[i].is_null()) continue;
+    if (!pj[i].is_number()) throw InputError(source + ": partition[" + std::to_string(i) + "] is neither a number nor null");
+    d.push_back(dj[i].get<double>());
+    p.push_back(pj[i].get<double>());
+  }
+  if (d.empty()) throw InputError(source + ": every partition number is null (no class has particles)");
+  const auto cut = [&](const char* key) -> std::optional<double> {
+    if (!s.contains(key)) throw InputError(source + ": no number '" + std::string(key) + "'");
+    if (s[key].is_null()) return std::nullopt;
+    if (!s[key].is_number()) throw InputError(source + ": '" + std::string(key) + "' is not a number");
+    return s[key].get<double>();
+  };
+  const std::optional<double> d25 = cut("d25_mm"), d50 = cut("d50_mm"), d75 = cut("d75_mm");
+  std::optional<double> ep;
+  if (s.contains("ep_mm") && s["ep_mm"].is_number()) ep = s["ep_mm"].get<double>();
+  else if (d25 && d75) ep = 0.5 * (*d75 - *d25);
   const bool percent = *std::max_element(p.begin(), p.end()) > 1.0 + 1e-9;
   Chart c;
   std::string data;
   for (std::size_t i = 0; i < d.size(); ++i) data += num(d[i]) + "," + num(percent ? p[i] : 100 * p[i]) + "\n";
   c.data = {{"partition.csv", data}};
+  const auto mm = [](const std::optional<double>& v) {
+    return v ? num(std::round(*v * 1000) / 1000) + " mm" : std::string("not reached");
+  };
   std::ostringstream g;
-  g << title(o, "Partition curve: d_{50} = " + num(std::round(d50 * 1000) / 1000) + " mm, E_p = " +
-                    num(std::round(ep * 1000) / 1000) + " mm");
+  g << title(o, "Partition curve: d_{50} " + std::string(d50 ? "= " : "") + mm(d50) + ", E_p " + (ep ? "= " : "") +
+                    (ep ? mm(ep) : std::string("undefined")));
   g << "set xlabel " << gp_quote(pick(o.xlabel, "particle size d (mm)")) << "\n";
   g << "set ylabel " << gp_quote(pick(o.ylabel, "partition number, fraction reporting to the oversize (%)")) << "\n";
   g << (o.logx ? "set logscale x\n" : "") << "set yrange [0:105]\nset grid\nset key bottom right\n";
-  for (const auto& [name, v, pct] : {std::tuple<const char*, double, int>{"d_{25}", d25, 25}, {"d_{50}", d50, 50}, {"d_{75}", d75, 75}}) {
-    g << "set arrow from " << num(v) << ",0 to " << num(v) << "," << pct << " nohead dt 2 lc 'gray40'\n";
-    g << "set arrow from graph 0," << "first " << pct << " to " << num(v) << "," << pct << " nohead dt 3 lc 'gray60'\n";
-    g << "set label " << gp_quote(std::string(name) + " = " + num(std::round(v * 1000) / 1000) + " mm") << " at " << num(v)
-      << "," << pct + 4 << " left offset 0.5,0\n";
+  for (const auto& [name, v, pct] : {std::tuple<const char*, std::optional<double>, int>{"d_{25}", d25, 25}, {"d_{50}", d50, 50},
+                                     {"d_{75}", d75, 75}}) {
+    if (!v) continue;
+    g << "set arrow from " << num(*v) << ",0 to " << num(*v) << "," << pct << " nohead dt 2 lc 'gray40'\n";
+    g << "set arrow from graph 0," << "first " << pct << " to " << num(*v) << "," << pct << " nohead dt 3 lc 'gray60'\n";
+    g << "set label " << gp_quote(std::string(name) + " = " + mm(v)) << " at " << num(*v) << "," << pct + 4
+      << " left offset 0.5,0\n";
   }
   g << "plot 'partition.csv' using 1:2 with linespoints lw 2 pt 7 lc 'black' title 'partition curve'\n";
   c.script = g.str();

@@ -46,6 +46,16 @@ TEST(Charts, PartitionCurveMarksTheCutSizesWithUnits) {
   nlohmann::json bad = screen_summary();
   bad.erase("d50_mm");
   EXPECT_NE(test::error_message([&] { plot::partition_chart(bad, "s.json", {}); }).find("no number 'd50_mm'"), std::string::npos);
+  // A screen run's summary: empty classes have null partition numbers, cut sizes the curve does not reach
+  // are null; those are left out, not errors.
+  nlohmann::json partial = screen_summary();
+  partial["partition"] = {0.02, 0.15, 0.55, nullptr, nullptr};
+  partial["d75_mm"] = nullptr;
+  partial["ep_mm"] = nullptr;
+  const plot::Chart pc = plot::partition_chart(partial, "summary.json", {});
+  EXPECT_EQ(pc.data[0].second, "1,2\n2,15\n3,55\n");
+  EXPECT_EQ(pc.script.find("d_{75} ="), std::string::npos);
+  EXPECT_NE(pc.script.find("E_p undefined"), std::string::npos);
   bad = screen_summary();
   bad["partition"] = {0.1, 0.2};
   EXPECT_NE(test::error_message([&] { plot::partition_chart(bad, "s.json", {}); }).find("same length"), std::string::npos);
