@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs {
-  std::string input, out, animate, size = "1920x1080", camera = "packing-box", color, colormap = "viridis", range,
+  std::string input, out, animate, size = "1920x1080", camera = "auto", color, colormap = "viridis", range,
                                     superellipses;
   long frame = -1, every = 1;
   double fps = 25;
@@ -56,9 +56,9 @@ std::pair<double, double> parse_range(const std::string& s) {
   }
 }
 
-render::Camera make_camera(const std::string& spec, const render::Bounds& b, double aspect) {
+render::Camera make_camera(const std::string& spec, const render::Bounds& b, double aspect, const nlohmann::json& params) {
   if (spec.size() > 5 && spec.substr(spec.size() - 5) == ".toml") return render::load_camera_toml(spec, b, aspect);
-  return render::camera_preset(spec, b, aspect);
+  return render::camera_preset(spec == "auto" ? render::scene_camera_preset(params) : spec, b, aspect);
 }
 
 render::ColorSpec color_spec(const RenderArgs& a) {
@@ -124,7 +124,7 @@ void run_render(const RenderArgs& a) {
     const Source src = open_source(a, false);
     const ParticleFrame f = read_h5md_frame(src.snapshots[0]);
     const render::SnapshotDrawing d = render::draw_snapshot(f, src.parameters, color, !a.no_box);
-    const render::Camera cam = make_camera(a.camera, d.particle_bounds, aspect);
+    const render::Camera cam = make_camera(a.camera, d.particle_bounds, aspect, src.parameters);
     auto renderer = render::make_renderer(w, h);
     const auto t0 = std::chrono::steady_clock::now();
     const render::Image img = renderer->draw(d.list, cam);
@@ -156,7 +156,7 @@ void run_render(const RenderArgs& a) {
     if (fixed.by != "class" && !fixed.range)
       fixed.range = std::make_pair(std::min(first.range.first, last.range.first), std::max(first.range.second, last.range.second));
   }
-  const render::Camera camera = make_camera(a.camera, fit, aspect);
+  const render::Camera camera = make_camera(a.camera, fit, aspect, src.parameters);
   bool first_frame = true;
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = src.snapshots.size();
@@ -192,7 +192,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--every", a->every, "animate every k-th snapshot")->check(CLI::PositiveNumber);
   cmd->add_option("--fps", a->fps, "frames per second of the animation (25)")->check(CLI::PositiveNumber);
   cmd->add_option("--size", a->size, "WIDTHxHEIGHT in pixels (1920x1080)");
-  cmd->add_option("--camera", a->camera, "preset (packing-box, bed-cutaway, screen-side, top) or a camera TOML file");
+  cmd->add_option("--camera", a->camera, "auto (the scene's: screen-side for decks, bed-cutaway in a cylinder, else packing-box), a preset "
+                                         "(packing-box, bed-cutaway, screen-side, top) or a camera TOML file");
   cmd->add_option("--color", a->color,
                   "class (default), speed, radius, height, force, spin, id; superellipses: orientation, contacts");
   cmd->add_option("--colormap", a->colormap, "viridis (default), coolwarm, gray");

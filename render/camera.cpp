@@ -40,6 +40,15 @@ Camera looking_from(const Bounds& b, Vec3d dir, double aspect) {
 
 }  // namespace
 
+std::string scene_camera_preset(const nlohmann::json& p) {
+  if (!p.is_object()) return "packing-box";
+  if (p.contains("deck") && p["deck"].is_object() && !p["deck"].empty()) return "screen-side";
+  if (p.contains("walls") && p["walls"].is_object())
+    for (const auto& [name, w] : p["walls"].items())
+      if (w.is_object() && w.value("type", "") == "cylinder") return "bed-cutaway";
+  return "packing-box";
+}
+
 std::vector<std::string> camera_preset_names() { return {"packing-box", "bed-cutaway", "screen-side", "top"}; }
 
 Camera camera_preset(const std::string& name, const Bounds& b, double aspect) {

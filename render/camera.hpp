@@ -3,6 +3,7 @@
 // view in metres); optionally a cut-away plane that removes what lies on its positive side. Presets fit
 // the camera to a scene's bounds; a TOML [camera] table sets or overrides any of it.
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ struct Camera {
 // (orthographic, from above). InputError for another name.
 Camera camera_preset(const std::string& name, const Bounds& bounds, double aspect);
 std::vector<std::string> camera_preset_names();
+
+// The preset that suits a scene (its resolved parameters, as summary.json records them): screen scenes
+// (with [deck.*]) "screen-side", beds in a cylinder (percolation and segregation columns) "bed-cutaway",
+// anything else "packing-box".
+std::string scene_camera_preset(const nlohmann::json& parameters);
 
 // Reads the [camera] table of a TOML file: preset (string), eye, target, up (3-vectors, m), fov_deg,
 // orthographic (bool), ortho_height (m), cut_point, cut_normal (3-vectors). Values not given keep the

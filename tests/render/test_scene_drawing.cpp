@@ -116,6 +116,10 @@ TEST(SceneDrawing, CameraPresetsAndTomlFiles) {
   EXPECT_TRUE(render::camera_preset("screen-side", b, 2.0).orthographic);
   EXPECT_NE(test::error_message([&] { render::camera_preset("fisheye", b, 1.0); }).find("unknown camera preset 'fisheye'"),
             std::string::npos);
+  EXPECT_EQ(render::scene_camera_preset(nullptr), "packing-box");
+  EXPECT_EQ(render::scene_camera_preset({{"walls", {{"tube", {{"type", "cylinder"}}}}}}), "bed-cutaway");
+  EXPECT_EQ(render::scene_camera_preset({{"walls", {{"floor", {{"type", "plane"}}}}}, {"deck", {{"main", {{"length", 0.6}}}}}}),
+            "screen-side");
   const test::TempDir tmp;
   std::ofstream(tmp.path("cam.toml")) << "[camera]\npreset = \"top\"\northo_height = 0.5\nup = [1, 0, 0]\n";
   const render::Camera top = render::load_camera_toml(tmp.path("cam.toml"), b, 1.0);
