@@ -71,16 +71,23 @@ def main():
     for r in table:
         phi_curves[f"eta={r['eta']:g}, mu={r['mu']:g}"][f"{r['alpha']:g}"] = round(r["packing_fraction"], 4)
     speedups = []
-    by_key = {(r["eta"], r["alpha"], r["mu"], r["seed"], r["model"]): r for r in rows}
-    for (eta, alpha, mu, seed, model), r in sorted(by_key.items()):
-        if model != "table" or (eta, alpha, mu, seed, "exact") not in by_key:
+    # Pairs of runs of the same case and scene settings (bed height, max_time) with both models.
+    def case(r):
+        return (r["eta"], r["alpha"], r["mu"], r["seed"], r["parameters"]["target_height_D"],
+                r["parameters"]["max_time"])
+    exact_runs = {case(r): r for r in rows if r["model"] == "exact"}
+    for r in rows:
+        if r["model"] != "table" or case(r) not in exact_runs:
             continue
-        e = by_key[(eta, alpha, mu, seed, "exact")]
+        e = exact_runs[case(r)]
         # Per simulated step, so that runs stopping at different times compare.
         t_cpu = r["simulation_cpu_s"] / r["steps"]
         e_cpu = e["simulation_cpu_s"] / e["steps"]
         speedups.append({
-            "eta": eta, "alpha": alpha, "mu": mu, "seed": seed, "particles": r["particles"],
+            "table_run": r["run"], "exact_run": e["run"],
+            "eta": r["eta"], "alpha": r["alpha"], "mu": r["mu"], "seed": r["seed"], "particles": r["particles"],
+            "target_height_D": r["parameters"]["target_height_D"], "max_time_s": r["parameters"]["max_time"],
+            "steps": {"table": r["steps"], "exact": e["steps"]},
             "table_cpu_ms_per_step": 1e3 * t_cpu, "exact_cpu_ms_per_step": 1e3 * e_cpu,
             "speedup_cpu_per_step": e_cpu / t_cpu,
             "speedup_wall_per_step": (e["simulation_wall_s"] / e["steps"]) / (r["simulation_wall_s"] / r["steps"]),
