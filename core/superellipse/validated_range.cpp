@@ -6,8 +6,12 @@
 namespace sievelab::superellipse {
 
 bool ShapeRange::contains(const Shape& s) const {
+  // A relative tolerance of 1e-9: a shape scaled to its circumscribed diameter (a/b = 3.0000000000000004 for
+  // alpha = 3) is the shape the range was measured for.
   const double alpha = std::max(s.a, s.b) / std::min(s.a, s.b);
-  return s.eta >= eta_min && s.eta <= eta_max && alpha >= alpha_min && alpha <= alpha_max;
+  const double tol = 1e-9;
+  return s.eta >= eta_min * (1 - tol) && s.eta <= eta_max * (1 + tol) && alpha >= alpha_min * (1 - tol) &&
+         alpha <= alpha_max * (1 + tol);
 }
 
 std::string ShapeRange::describe() const {

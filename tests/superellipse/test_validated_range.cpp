@@ -24,3 +24,14 @@ TEST(ValidatedRange, PolicyFollowsTheMeasuredRanges) {
   EXPECT_NE(r.message.find("eta in [1.2, 10] and aspect ratio in [1, 5]"), std::string::npos) << r.message;
   EXPECT_EQ(se::choose_contact_model({se::make_shape(2.0, 6.0), thesis}, 0.02).model, se::ContactModel::refused);
 }
+
+// The edge of the range holds after scaling: alpha = 3 scaled to a circumscribed radius (a/b off by rounding)
+// still gets the table, and a shape just outside (alpha = 3.01) does not.
+TEST(ValidatedRange, ScaledShapeAtTheEdgeIsInside) {
+  const se::Shape s = se::make_shape(2.5, 3.0);
+  const double f = 0.0025 / se::circumscribed_radius(s);
+  const se::Shape scaled{s.a * f, s.b * f, s.eta};
+  EXPECT_EQ(se::choose_contact_model({scaled, scaled}, 0.02).model, se::ContactModel::fourier_table);
+  const se::Shape out = se::make_shape(2.5, 3.01);
+  EXPECT_EQ(se::choose_contact_model({out, out}, 0.02).model, se::ContactModel::exact_solver);
+}
