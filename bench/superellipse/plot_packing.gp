@@ -19,7 +19,7 @@ set ylabel 'packing fraction'
 plot for [e in etas] rows(1, e, 3, "0.3") using 2:6 with linespoints title sprintf('{/Symbol h} = %s', e)
 set title 'Packing fraction vs {/Symbol a}, {/Symbol h} = 2.5 (thesis Figure 7-12)'
 plot for [m in mus] rows(1, "2.5", 3, m) using 2:6 with linespoints title sprintf('{/Symbol m} = %s', m)
-set title 'Mean coordination number (thesis Figure 7-14); filled: counted with the exact solver'
+set title 'Mean coordination number, {/Symbol h} = 2 (thesis Figure 7-14)'
 set ylabel 'mean coordination number'
 set key top right
 plot for [m in mus] rows(1, "2.0", 3, m) using 2:7 with linespoints dt 2 title sprintf('{/Symbol h} = 2, {/Symbol m} = %s, table count', m), \
