@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Speed of the full-size single-deck Feed-1 screen (issue 4 §5): scenarios/screen/single_deck.toml run on
-# the OpenMP build to t1 and to t2 (defaults 3.0 and 3.5 s, when the deck carries its steady load); the
+# the OpenMP build to t1 and to t2 (defaults 2.0 and 2.5 s; the hold-up on the deck levels off at about
+# 8200 particles by 1.25 s, measured in the full run); the
 # difference of the wall times is the cost of (t2 − t1) simulated seconds at steady state. Prints JSON:
 # simulated seconds per wall-clock hour, particles in the system, and the projected cost of the thesis's
 # 225-case dataset (Table 4-3; the thesis's runs are taken as 8 s each, this scene's duration).
@@ -8,8 +9,8 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 THREADS=${1:-$(nproc)}
-T1=${2:-3.0}
-T2=${3:-3.5}
+T1=${2:-2.0}
+T2=${3:-2.5}
 BIN="$ROOT/build-openmp/cli/sievelab"
 [ -x "$BIN" ] || { echo "build the OpenMP backend first: scripts/setup.sh --backend openmp" >&2; exit 1; }
 export OMP_NUM_THREADS=$THREADS OMP_PROC_BIND=spread OMP_PLACES=threads

@@ -33,11 +33,26 @@ def series(names, values, label):
     return out
 
 
+def d50_bound(p):
+    """d50, or (when the partition curve starts above 50 % at the smallest class) an upper bound: the
+    smallest class's diameter; None when the run is missing or the curve never reaches 50 %."""
+    if p.get("d50_mm") is not None:
+        return p["d50_mm"], False
+    part, d = p.get("partition"), p.get("classes_mm")
+    if part and d and part[0] is not None and part[0] > 0.5:
+        return d[0], True
+    return None, False
+
+
 def falls(points):
-    d = [p.get("d50_mm") for p in points]
-    if any(x is None for x in d):
-        return None
-    return all(b < a for a, b in zip(d, d[1:]))
+    d = []
+    for p in points:
+        v, bound = d50_bound(p)
+        if v is None:
+            return None
+        p["d50_below_smallest_class"] = bound
+        d.append(v)
+    return all(b < a or (pb["d50_below_smallest_class"] and b <= a) for a, b, pb in zip(d, d[1:], points[1:]))
 
 
 f_points = series(["screen_f20", "screen_f30", "screen_f40", "screen_f60"], [20, 30, 40, 60], "frequency_hz")
