@@ -233,7 +233,7 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     std::cerr << "sievelab run: scene '" << scene.name << "', dt = " << dt << " s (rule " << sim.dt_rule() << " s), "
               << total << " steps, " << ExecSpace::name() << ", output in " << paths.dir << "\n";
 
-  Progress progress(total * dt, opt.progress);
+  Progress progress(total * dt, opt.progress, sim.time());
   auto last_checkpoint = Clock::now();
   const long steps_at_start = sim.steps();
   while (sim.steps() < total) {
