@@ -57,7 +57,8 @@ def falls(points):
 
 f_points = series(["screen_f20", "screen_f30", "screen_f40", "screen_f60"], [20, 30, 40, 60], "frequency_hz")
 t_points = series(["screen_t7", "screen_f30", "screen_t15", "screen_t22"], [7, 11, 15, 22], "inclination_deg")
-choke = {n: (brief(load(n)) if load(n) else {"missing": True}) for n in ["choke_A1.5_f25_t5", "choke_A2_f30_t11"]}
+choke = {n: (brief(load(n)) if load(n) else {"missing": True})
+         for n in ["choke_A1.5_f25_t5", "choke_A2_f30_t11", "choke_full_A1.5_f25_t5"]}
 trends = {
     "machine": machine,
     "scene": "scenarios/screen/single_deck_reduced.toml (200 mm deck, 30 % of Feed-1, 3 s, last 1.5 s averaged)",
@@ -66,7 +67,7 @@ trends = {
                               "thesis_figure_4_8": "d50 falls as f grows", "d50_falls": falls(f_points)},
     "d50_against_inclination": {"A_mm": 2.0, "f_hz": 30.0, "points": t_points,
                                 "thesis_figure_4_10": "d50 falls as theta grows", "d50_falls": falls(t_points)},
-    "choking_figure_6_1": {"scene": "reduced deck with the full Feed-1 rates, 4 s, last 2 s",
+    "choking_figure_6_1": {"scene": "choke_*: reduced deck with the full Feed-1 rates, 4 s, last 2 s; choke_full_*: the full 600 mm deck (single_deck.toml), 5 s, last 2 s (OpenMP, 2 threads, resumed from a Serial checkpoint at 2.25 s)",
                            "thesis": "A = 1.5 mm, f = 25 Hz, theta = 5 deg chokes; A = 2 mm, f = 30 Hz, theta = 11 deg does not",
                            "runs": choke},
 }
