@@ -183,7 +183,7 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
       if (!screen) continue;
       std::vector<int> tags(ps.size()), cls(ps.size());
       for (std::size_t i = 0; i < ps.size(); ++i) tags[i] = first + static_cast<int>(i), cls[i] = ps[i].class_id;
-      screen->on_fed(tags, cls, sim.time());
+      screen->on_fed(tags, cls);
     }
   };
   auto snapshot = [&]() {
@@ -243,8 +243,11 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     if (sim.steps() % tick != 0 && sim.steps() != total) continue;
     ++st.ticks;
     const double t = sim.time();
-    if (perc && perc->released()) perc->on_sample(sim.snapshot(), t);
-    if (screen) screen->on_sample(sim.snapshot(), t);
+    if ((perc && perc->released()) || screen) {  // one host copy of the state for both observers
+      const HostSnapshot h = sim.snapshot();
+      if (perc && perc->released()) perc->on_sample(h, t);
+      if (screen) screen->on_sample(h, t);
+    }
     const auto removed = sim.apply_sinks(built.sinks);
     if (perc) perc->on_removed(removed, t);
     if (screen) screen->on_removed(removed, t);

@@ -61,13 +61,19 @@ std::size_t ScreenTracker::product_index(int product, int c) const {
   return 4 * layers_.size() * max_segments_ * nclasses_ + static_cast<std::size_t>(product) * nclasses_ + c;
 }
 
+void ScreenTracker::deck_local(const DeckRef& d, const std::array<double, 3>& x, double t, double& a, double& s,
+                               double& h) const {
+  const Wall& w = walls_[d.wall];
+  const Vec3 o = w.p + w.offset(t);
+  w.deck.to_local(x[0] - o.x, x[1] - o.y, x[2] - o.z, a, s, h);
+}
+
 ScreenTracker::Place ScreenTracker::locate(const std::array<double, 3>& x, double t, double& h_out) const {
   for (std::size_t l = 0; l < layers_.size(); ++l)
     for (const DeckRef& d : layers_[l]) {
       const Wall& w = walls_[d.wall];
-      const Vec3 o = w.p + w.offset(t);
       double a, s, h;
-      w.deck.to_local(x[0] - o.x, x[1] - o.y, x[2] - o.z, a, s, h);
+      deck_local(d, x, t, a, s, h);
       if (s < 0 || s > w.deck.length || !(h > -w.deck.thickness)) continue;
       const int k = std::min(d.segments - 1, static_cast<int>(s / (w.deck.length / d.segments)));
       h_out = h;
@@ -111,9 +117,8 @@ void ScreenTracker::move(Track& tr, const Place& to, const std::array<double, 3>
   for (const DeckRef& d : layers_[l]) {
     if (at.seg < d.first_seg || at.seg >= d.first_seg + d.segments) continue;
     const Wall& w = walls_[d.wall];
-    const Vec3 o = w.p + w.offset(t);
     double a, s, h;
-    w.deck.to_local(x[0] - o.x, x[1] - o.y, x[2] - o.z, a, s, h);
+    deck_local(d, x, t, a, s, h);
     if (s > w.deck.length) {  // over the discharge end of the deck
       const int last = d.first_seg + d.segments - 1;
       cross(l, at.seg, last, c);
@@ -131,11 +136,10 @@ void ScreenTracker::move(Track& tr, const Place& to, const std::array<double, 3>
   }
 }
 
-void ScreenTracker::on_fed(const std::vector<int>& tags, const std::vector<int>& class_ids, double t) {
+void ScreenTracker::on_fed(const std::vector<int>& tags, const std::vector<int>& class_ids) {
   for (std::size_t i = 0; i < tags.size(); ++i) {
     Track tr;
     tr.cls = class_ids[i];
-    tr.t_fed = t;
     tr.first_on.assign(layers_.size(), -1.0);
     tr.last_exit.assign(layers_.size(), -1.0);
     tracks_[tags[i]] = tr;
@@ -409,7 +413,7 @@ nlohmann::json ScreenTracker::state() const {
   j["counters"] = counters_;
   j["removed_on_deck"] = removed_on_deck_;
   for (const auto& [tag, tr] : tracks_)
-    j["tracks"].push_back({tag, tr.place.kind, tr.place.layer, tr.place.seg, tr.cls, tr.t_fed, tr.first_on, tr.last_exit});
+    j["tracks"].push_back({tag, tr.place.kind, tr.place.layer, tr.place.seg, tr.cls, tr.first_on, tr.last_exit});
   for (const Sample& s : samples_) j["samples"].push_back({s.t, s.counters, s.holdup, s.volume, s.volume_h});
   for (const Residence& r : residence_) j["residence"].push_back({r.cls, r.layer, r.t, r.time});
   return j;
@@ -423,9 +427,8 @@ void ScreenTracker::restore(const nlohmann::json& j) {
     Track tr;
     tr.place = {e[1], e[2], e[3]};
     tr.cls = e[4];
-    tr.t_fed = e[5];
-    tr.first_on = e[6].get<std::vector<double>>();
-    tr.last_exit = e[7].get<std::vector<double>>();
+    tr.first_on = e[5].get<std::vector<double>>();
+    tr.last_exit = e[6].get<std::vector<double>>();
     tracks_[e[0].get<int>()] = tr;
   }
   samples_.clear();

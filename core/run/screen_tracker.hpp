@@ -32,7 +32,7 @@ class ScreenTracker {
  public:
   ScreenTracker(const SceneSpec& scene, const BuiltScene& built);
 
-  void on_fed(const std::vector<int>& tags, const std::vector<int>& class_ids, double t);
+  void on_fed(const std::vector<int>& tags, const std::vector<int>& class_ids);
   void on_sample(const HostSnapshot& h, double t);  // before the sinks of this sample
   void on_removed(const std::vector<RemovedParticle>& removed, double t);
 
@@ -55,7 +55,6 @@ class ScreenTracker {
   struct Track {
     Place place;
     int cls = 0;
-    double t_fed = 0;
     std::vector<double> first_on, last_exit;  // per layer; −1 before
   };
   struct DeckRef {
@@ -72,6 +71,8 @@ class ScreenTracker {
   };
 
   Place locate(const std::array<double, 3>& x, double t, double& h) const;
+  // x in the frame of deck d as it is (vibrated) at time t
+  void deck_local(const DeckRef& d, const std::array<double, 3>& x, double t, double& a, double& s, double& h) const;
   void move(Track& tr, const Place& to, const std::array<double, 3>& x, double t);
   void cross(int layer, int from, int to, int cls);  // boundary counts from segment `from` to `to`
   void enter(int l, int j, int c, int n) { I(l, j, c) += n, F(l, j, c) += n; }  // from outside the layer

@@ -71,7 +71,7 @@ std::string read_text(const std::string& path) {
 }
 
 // Checks the segment identities on every row; returns the number of rows with particles.
-int check_flow_identities(const Flows& flows, int segments) {
+int check_flow_identities(const Flows& flows) {
   int busy = 0, bad = 0;
   for (const auto& [key, r] : flows) {
     const auto& [t, layer, seg, cls] = key;
@@ -89,7 +89,6 @@ int check_flow_identities(const Flows& flows, int segments) {
     }
     if (r.I != upstream + r.F && ++bad <= 5)
       ADD_FAILURE() << "I = " << r.I << " != O(previous) + F = " << upstream << " + " << r.F << " at t " << t << " segment " << seg;
-    (void)segments;
     busy += r.holdup > 0;
   }
   EXPECT_EQ(bad, 0);
@@ -120,7 +119,7 @@ TEST(ScreenRun, FlowsBalanceExactlyAndTheFeederKeepsItsRates) {
   ASSERT_TRUE(r.completed);
   const nlohmann::json& s = r.summary;
   const Flows flows = read_flows(o.out_dir + "/screen_flows.csv");
-  EXPECT_GT(check_flow_identities(flows, 4), 100);
+  EXPECT_GT(check_flow_identities(flows), 100);
   check_mass_balance(s, {"top"});
   EXPECT_EQ(s["removed_on_deck"], 0);
   // floor(rate·t) per class at the last feed event (t = duration, within one particle of rounding in t)
@@ -153,7 +152,7 @@ TEST(ScreenRun, DoubleLayerBookkeeping) {
   ASSERT_TRUE(r.completed);
   const nlohmann::json& s = r.summary;
   const Flows flows = read_flows(o.out_dir + "/screen_flows.csv");
-  check_flow_identities(flows, 4);
+  check_flow_identities(flows);
   check_mass_balance(s, {"top", "bottom"});
   ASSERT_TRUE(s.contains("layers"));
   // Eq. 5.9 over the whole run: what the bottom layer received from above (its F) is what the top layer
