@@ -34,7 +34,18 @@ if(NOT SIEVELAB_BACKEND STREQUAL "cuda")
 endif()
 option(SIEVELAB_ENABLE_OPENVDB "Build porosity voxelisation with OpenVDB" ${SIEVELAB_OPENVDB_DEFAULT})
 option(SIEVELAB_ENABLE_OSMESA "Build offscreen rendering with OSMesa (and libpng)" ${SIEVELAB_OSMESA_DEFAULT})
-option(SIEVELAB_ENABLE_MPI "Build MPI sweeps" OFF)
+# MPI sweeps (`mpirun -np N sievelab sweep ...`, issue 8): on where an MPI C++ library is found (Debian's
+# OpenMPI), except in CUDA builds, whose binaries travel to a machine without it. Without MPI the sweep
+# runs its cases on one machine.
+find_package(MPI QUIET COMPONENTS CXX)
+set(SIEVELAB_MPI_DEFAULT OFF)
+if(MPI_CXX_FOUND AND NOT SIEVELAB_BACKEND STREQUAL "cuda")
+  set(SIEVELAB_MPI_DEFAULT ON)
+endif()
+option(SIEVELAB_ENABLE_MPI "Build MPI sweeps" ${SIEVELAB_MPI_DEFAULT})
+if(SIEVELAB_ENABLE_MPI AND NOT MPI_CXX_FOUND)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 option(SIEVELAB_WERROR "Treat warnings in project code as errors" OFF)
 option(SIEVELAB_NATIVE "Compile for this machine's CPU (-march=native); never for binaries that travel" OFF)
 

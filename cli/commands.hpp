@@ -11,4 +11,5 @@ void add_learn_command(CLI::App& app);  // learn_command.cpp
 void add_porosity_command(CLI::App& app);     // porosity_command.cpp (SIEVELAB_ENABLE_OPENVDB)
 void add_render_command(CLI::App& app);       // render_command.cpp (SIEVELAB_ENABLE_OSMESA)
 void add_plot_command(CLI::App& app);         // plot_command.cpp
+void add_sweep_command(CLI::App& app);        // sweep_command.cpp
 }  // namespace sievelab::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   sievelab::cli::add_render_command(app);
 #endif
   sievelab::cli::add_plot_command(app);
+  sievelab::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,3 +28,6 @@ endif()
 if(SIEVELAB_ENABLE_SUPERELLIPSE)
   add_subdirectory(superellipse)
 endif()
+
+# Sweeps (issue 8): host code, no Kokkos; the `sievelab sweep` command runs `sievelab run` children.
+add_subdirectory(sweep)

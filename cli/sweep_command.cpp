@@ -1,0 +1,65 @@
+// `sievelab sweep SWEEP.toml --out DIR [--jobs N] [--dry-run] [--retry-failed] [--quiet]` runs the cases of a
+// sweep file as `sievelab run` children and collects their summaries into DIR/results.csv and results.h5;
+// `sievelab sweep --collect-only DIR` rebuilds the table. Under `mpirun -np N` the ranks share the cases.
+// The format and the folder: docs/sweeps.md; the work: core/sweep/.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+
+#include <memory>
+#include <type_traits>
+
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "core/sweep/sweep_run.hpp"
+
+namespace sievelab::cli {
+
+namespace {
+
+struct SweepArgs {
+  sweep::SweepOptions options;
+  std::string collect_dir;
+};
+
+// What the children of this build compute on: the default execution space tells (no Kokkos start needed).
+sweep::Device build_device() {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  if (!std::is_same<Exec::memory_space, Kokkos::HostSpace>::value) return sweep::Device::gpu;
+  if (std::is_same<Exec, Kokkos::Serial>::value) return sweep::Device::cpu;
+  return sweep::Device::cpu_threads;
+}
+
+int sweep_command(SweepArgs a) {
+  if (!a.collect_dir.empty()) {
+    if (!a.options.sweep_file.empty() || !a.options.out.empty())
+      throw InputError("sievelab sweep: --collect-only DIR takes no sweep file and no --out");
+    return sweep::collect_only(a.collect_dir, a.options.quiet);
+  }
+  if (a.options.sweep_file.empty())
+    throw InputError("sievelab sweep: a sweep file is required (or --collect-only DIR); see docs/sweeps.md");
+  if (a.options.jobs < 0) throw InputError("sievelab sweep: --jobs must be >= 1");
+  a.options.device = build_device();
+  return sweep::run_sweep(a.options);
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run the cases of a sweep file (grid, listed cases, Latin hypercube) and collect their results");
+  cmd->add_option("sweep", a->options.sweep_file, "sweep file (TOML, see docs/sweeps.md)");
+  cmd->add_option("--out", a->options.out, "sweep folder: the cases, the manifest and the results table");
+  cmd->add_option("--jobs", a->options.jobs,
+                  "child processes at a time (per MPI rank); default: the cores, or 1 on a GPU build");
+  cmd->add_flag("--dry-run", a->options.dry_run, "print the cases and check that every case's scene loads; run nothing");
+  cmd->add_flag("--retry-failed", a->options.retry_failed, "run the cases that failed in an earlier run again");
+  cmd->add_option("--collect-only", a->collect_dir, "rebuild DIR/results.csv and results.h5 from its cases; run nothing");
+  cmd->add_flag("--quiet", a->options.quiet, "no progress lines");
+  cmd->callback([a]() {
+    const int rc = sweep_command(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace sievelab::cli

@@ -1,0 +1,33 @@
+#pragma once
+// `sievelab sweep`: reads and checks the sweep, writes (or checks) the manifest, runs the cases that are
+// not done (spread over MPI ranks when started by mpirun), and collects the results table
+// (docs/sweeps.md). Exit status: 0 when every case is done, 3 when the sweep ended with failed cases,
+// 130 when it was interrupted (rerun the same command to continue); errors throw.
+#include <string>
+
+namespace sievelab::sweep {
+
+// What the children compute on: it sets the default number of jobs and the children's environment.
+enum class Device {
+  cpu,          // Serial: one core per child; jobs = cores
+  cpu_threads,  // OpenMP: jobs = cores, OMP_NUM_THREADS = cores / jobs (unless set)
+  gpu,          // CUDA: one child at a time per rank, one GPU per rank (CUDA_VISIBLE_DEVICES)
+};
+
+struct SweepOptions {
+  std::string sweep_file;
+  std::string out;
+  int jobs = 0;  // 0: the default of the device
+  bool dry_run = false;
+  bool retry_failed = false;
+  bool quiet = false;  // no progress lines (errors and the final line still print)
+  Device device = Device::cpu;
+  std::string exe;  // the sievelab executable for the children; empty: this one
+};
+
+int run_sweep(const SweepOptions& o);
+
+// Rebuilds DIR/results.csv, results.h5 and failed.json from the case folders (also while a sweep runs).
+int collect_only(const std::string& dir, bool quiet);
+
+}  // namespace sievelab::sweep
