@@ -44,6 +44,7 @@ PACKAGES=(
   libsvm-dev libsvm-tools liblbfgspp-dev libboost-dev
   libpng-dev libosmesa6-dev libopenvdb-dev ffmpeg gnuplot-nox
   python3 python3-numpy python3-sklearn
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
