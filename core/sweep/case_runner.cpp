@@ -149,10 +149,18 @@ RunTally run_jobs(const Manifest& m, const SweepDir& d, const std::vector<Job>& 
   auto launch = [&](std::size_t j) {
     const Job& job = jobs[j];
     for (const JobCase& c : job.cases) {
-      const ManifestCase& mc = m.cases.at(static_cast<std::size_t>(c.index));
-      const CaseDir cd = d.case_dir(mc.id);
+      const CaseDir cd = d.case_dir(m.cases.at(static_cast<std::size_t>(c.index)).id);
       if (!c.resume) fs::remove_all(cd.dir);  // a start that was cut short leaves files a fresh run must not see
       fs::create_directories(cd.dir);
+    }
+    ChildCommand cmd = job.command;
+    const std::string started = now_iso();
+    cmd.header = "# sievelab sweep, " + started + " on " + host + " (rank " + std::to_string(o.rank) + "): " +
+                 joined(cmd.argv) + "\n";
+    const pid_t pid = spawn(cmd);
+    running.push_back({pid, j});
+    for (const JobCase& c : job.cases) {
+      const ManifestCase& mc = m.cases.at(static_cast<std::size_t>(c.index));
       nlohmann::json rec;
       rec["id"] = mc.id;
       rec["index"] = mc.index;
@@ -161,15 +169,12 @@ RunTally run_jobs(const Manifest& m, const SweepDir& d, const std::vector<Job>& 
       for (const auto& [k, v] : job.command.env) rec["env"][k] = v;
       rec["host"] = host;
       rec["rank"] = o.rank;
-      rec["started"] = now_iso();
+      rec["pid"] = pid;
+      rec["started"] = started;
       rec["resumed"] = c.resume;
-      write_file_atomic(cd.record(), rec.dump(2) + "\n");
+      write_file_atomic(d.case_dir(mc.id).record(), rec.dump(2) + "\n");
+      progress.started();
     }
-    ChildCommand cmd = job.command;
-    cmd.header = "# sievelab sweep, " + now_iso() + " on " + host + " (rank " + std::to_string(o.rank) + "): " +
-                 joined(cmd.argv) + "\n";
-    running.push_back({spawn(cmd), j});
-    for (std::size_t k = 0; k < job.cases.size(); ++k) progress.started();
   };
 
   auto ended = [&](const Running& r, const ExitStatus& status) {

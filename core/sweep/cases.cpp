@@ -68,21 +68,26 @@ const nlohmann::json* at_key(const nlohmann::json& scene, const std::string& key
   return j;
 }
 
+std::vector<std::string> components(const std::string& key) {
+  std::vector<std::string> out;
+  std::istringstream in(key);
+  for (std::string part; std::getline(in, part, '.');) out.push_back(part);
+  return out;
+}
+
 // The sweep value an error of the scene reader ("--set: key: ...") is about: the one with that key, or
-// else the one sharing the longest dotted prefix with it (an override that created a new table, such as a
-// misspelt wall name, is reported at a key of that table).
+// else the one sharing the most leading components with it, two at least (an override that created a new
+// table, such as a misspelt wall name, is reported at another key of that table).
 const Value* value_for(const std::string& key, const std::vector<const Value*>& values) {
+  const std::vector<std::string> k = components(key);
   const Value* best = nullptr;
-  std::size_t best_len = 0;
+  std::size_t best_n = 1;
   for (const Value* v : values) {
     if (v->key == key) return v;
-    std::size_t n = 0, dots = 0;
-    while (n < key.size() && n < v->key.size() && key[n] == v->key[n]) {
-      if (key[n] == '.') ++dots;
-      ++n;
-    }
-    const bool whole_part = (n == key.size() || key[n] == '.') && (n == v->key.size() || v->key[n] == '.');
-    if (whole_part && n > best_len && (dots >= 1 || n == key.size())) best = v, best_len = n;
+    const std::vector<std::string> c = components(v->key);
+    std::size_t n = 0;
+    while (n < k.size() && n < c.size() && k[n] == c[n]) ++n;
+    if (n > best_n) best = v, best_n = n;
   }
   return best;
 }
