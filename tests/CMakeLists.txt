@@ -41,3 +41,4 @@ if(TARGET sievelab_render)  # SIEVELAB_ENABLE_OSMESA
   add_subdirectory(render)
 endif()
 add_subdirectory(plot)
+add_subdirectory(sweep)

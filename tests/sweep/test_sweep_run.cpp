@@ -1,0 +1,205 @@
+// Whole sweeps through the sievelab executable over the tiny test scene: the results table (rows, columns,
+// values against each case's summary.json, CSV and HDF5 alike), a rerun that finds everything done, the
+// manifest refusing a changed sweep, --collect-only, and a failed case that is recorded and stops nothing.
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <set>
+
+#include "core/io/hdf5_util.hpp"
+#include "sweep_test_util.hpp"
+
+using namespace sievelab::sweep::test;
+namespace hdf5 = sievelab::hdf5;
+
+namespace {
+
+std::vector<double> h5_numbers(const std::string& file, const std::string& name) {
+  hdf5::QuietErrors quiet;
+  const hdf5::Handle f = hdf5::open_file_readonly(file);
+  const hdf5::Handle ds = hdf5::open_dataset(f.get(), name);
+  std::vector<double> v(static_cast<std::size_t>(hdf5::dataset_shape(ds.get()).at(0)));
+  hdf5::read_dataset(ds.get(), v.data());
+  return v;
+}
+
+std::vector<std::string> h5_text(const std::string& file, const std::string& name) {
+  hdf5::QuietErrors quiet;
+  const hdf5::Handle f = hdf5::open_file_readonly(file);
+  const hdf5::Handle ds = hdf5::open_dataset(f.get(), name);
+  const std::size_t n = static_cast<std::size_t>(hdf5::dataset_shape(ds.get()).at(0));
+  std::vector<char*> p(n, nullptr);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  EXPECT_GE(H5Dread(ds.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()), 0) << name;
+  std::vector<std::string> out;
+  for (char* s : p) out.push_back(s ? s : "");
+  const hid_t space = H5Dget_space(ds.get());
+  H5Dvlen_reclaim(type, space, H5P_DEFAULT, p.data());
+  H5Sclose(space);
+  H5Tclose(type);
+  return out;
+}
+
+std::vector<fs::file_time_type> summary_times(const std::string& out, const nlohmann::json& manifest) {
+  std::vector<fs::file_time_type> t;
+  for (const auto& c : manifest["cases"]) t.push_back(fs::last_write_time(out + "/cases/" + c["id"].get<std::string>() + "/summary.json"));
+  return t;
+}
+
+}  // namespace
+
+TEST(SweepRun, TableHasOneRowPerCaseWithParametersAndResults) {
+  const std::string dir = scratch_dir("table"), file = dir + "/sweep.toml", out = dir + "/out";
+  const std::string body =
+      "[grid]\nwalls.floor.vibration.frequency = [10.0, 20.0]\n"
+      "[[case]]\nlabel = \"fine\"\n"
+      "[[case]]\nlabel = \"coarser\"\nclasses.fines.diameter = 0.0015\n";
+  write_text(file, sweep_text(body));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--jobs", "2", "--quiet"}, dir + "/log1"), 0) << read_text(dir + "/log1");
+
+  const nlohmann::json manifest = read_json(out + "/sweep.json");
+  ASSERT_EQ(manifest["cases"].size(), 4u);
+  const Csv csv = read_csv(out + "/results.csv");
+  const std::vector<std::string> first = {"case_index", "case_id", "repeat", "status", "error",
+                                          "param.walls.floor.vibration.frequency", "param.label",
+                                          "param.classes.fines.diameter"};
+  ASSERT_GE(csv.header.size(), first.size());
+  EXPECT_EQ(std::vector<std::string>(csv.header.begin(), csv.header.begin() + 8), first);
+  const std::set<std::string> columns(csv.header.begin(), csv.header.end());
+  for (const char* key : {"vp", "n_passed", "fraction_passed", "steps", "er_cm2_per_s", "residence_time_s.mean",
+                          "classes.fines", "backend"})
+    EXPECT_TRUE(columns.count(key)) << key;
+  for (const std::string& c : csv.header) {
+    EXPECT_NE(c.rfind("parameters.", 0), 0u) << c;  // the whole scene is not a column
+    EXPECT_NE(c.rfind("outputs.", 0), 0u) << c;
+  }
+  ASSERT_EQ(csv.rows.size(), 4u);
+  const std::vector<double> h5_vp = h5_numbers(out + "/results.h5", "table/vp");
+  const std::vector<std::string> h5_ids = h5_text(out + "/results.h5", "text/case_id");
+  const std::vector<double> h5_freq = h5_numbers(out + "/results.h5", "table/param.walls.floor.vibration.frequency");
+  ASSERT_EQ(h5_vp.size(), 4u);
+  const std::vector<std::string> labels = {"fine", "coarser", "fine", "coarser"};
+  const std::vector<double> freq = {10, 10, 20, 20}, dfine = {0.00117, 0.0015, 0.00117, 0.0015};
+  std::set<double> vps;
+  for (std::size_t r = 0; r < 4; ++r) {
+    const auto& row = csv.rows[r];
+    const std::string id = manifest["cases"][r]["id"];
+    EXPECT_EQ(row.at("case_id"), id);
+    EXPECT_EQ(h5_ids[r], id);
+    EXPECT_EQ(row.at("case_index"), std::to_string(r));
+    EXPECT_EQ(row.at("status"), "done");
+    EXPECT_EQ(row.at("param.label"), labels[r]);
+    EXPECT_EQ(std::stod(row.at("param.walls.floor.vibration.frequency")), freq[r]);
+    EXPECT_EQ(h5_freq[r], freq[r]);
+    EXPECT_EQ(std::stod(row.at("param.classes.fines.diameter")), dfine[r]);  // base value where not given
+    const nlohmann::json summary = read_json(out + "/cases/" + id + "/summary.json");
+    // the overrides reached the case's scene
+    EXPECT_EQ(summary["parameters"]["walls"]["floor"]["vibration"]["frequency"].get<double>(), freq[r]);
+    EXPECT_EQ(summary["parameters"]["classes"]["fines"]["diameter"].get<double>(), dfine[r]);
+    // the table holds the summary's values exactly
+    EXPECT_EQ(std::stod(row.at("vp")), summary["vp"].get<double>());
+    EXPECT_EQ(h5_vp[r], summary["vp"].get<double>());
+    EXPECT_EQ(row.at("n_passed"), summary["n_passed"].dump());
+    EXPECT_EQ(std::stod(row.at("residence_time_s.mean")), summary["residence_time_s"]["mean"].get<double>());
+    vps.insert(summary["vp"].get<double>());
+  }
+  EXPECT_GT(vps.size(), 1u);  // the parameters change the result: the cases are not one run four times
+
+  // a rerun finds every case done and runs nothing
+  const auto times = summary_times(out, manifest);
+  const std::string table = read_text(out + "/results.csv");
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log2"), 0) << read_text(dir + "/log2");
+  EXPECT_EQ(summary_times(out, manifest), times);
+  EXPECT_EQ(read_text(out + "/results.csv"), table);
+
+  // --collect-only rebuilds the same table
+  fs::remove(out + "/results.csv");
+  fs::remove(out + "/results.h5");
+  ASSERT_EQ(run_sievelab({"sweep", "--collect-only", out}, dir + "/log3"), 0) << read_text(dir + "/log3");
+  EXPECT_EQ(read_text(out + "/results.csv"), table);
+  EXPECT_EQ(h5_numbers(out + "/results.h5", "table/vp"), h5_vp);
+
+  // a sweep file changed in its comments only is the same sweep; changed cases are refused, untouched
+  write_text(file, "# the same cases\n" + sweep_text(body));
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log4"), 0) << read_text(dir + "/log4");
+  const std::string manifest_text = read_text(out + "/sweep.json");
+  std::string changed = body;
+  changed.replace(changed.find("20.0"), 4, "25.0");
+  write_text(file, sweep_text(changed));
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log5"), 1);
+  const std::string refused = read_text(dir + "/log5");
+  EXPECT_NE(refused.find("holds the sweep of " + file + ", whose case " + manifest["cases"][2]["id"].get<std::string>()),
+            std::string::npos)
+      << refused;
+  EXPECT_NE(refused.find("give the changed sweep a new --out"), std::string::npos) << refused;
+  EXPECT_EQ(read_text(out + "/sweep.json"), manifest_text);
+  EXPECT_EQ(summary_times(out, manifest), times);
+}
+
+TEST(SweepRun, DryRunPrintsTheCasesAndWritesNothing) {
+  const std::string dir = scratch_dir("dry"), file = dir + "/sweep.toml", out = dir + "/out";
+  write_text(file, sweep_text("[grid]\nA_over_D = [0.05, 0.1]\n[derived]\n"
+                              "walls.floor.vibration.amplitude = \"A_over_D * classes.bed.diameter\"\n"));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--dry-run", "--out", out}, dir + "/log"), 0);
+  const std::string log = read_text(dir + "/log");
+  EXPECT_NE(log.find("2 cases = (grid 2)"), std::string::npos) << log;
+  EXPECT_NE(log.find("  A_over_D=0.1, walls.floor.vibration.amplitude=0.00117\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("the scenes of all 2 cases load; nothing was run (--dry-run)"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+  // a bad sweep: a clear error, exit 1, no folder
+  write_text(file, sweep_text("[grid]\nwalls.floor.vibration.amplitud = [0.001]\n"));
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out}, dir + "/log2"), 1);
+  EXPECT_NE(read_text(dir + "/log2").find("sievelab: error: " + file + ":6: grid.walls.floor.vibration.amplitud[0]: case 0000-"),
+            std::string::npos)
+      << read_text(dir + "/log2");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(SweepRun, AFailedCaseIsRecordedAndDoesNotStopTheOthers) {
+  const std::string dir = scratch_dir("failed"), file = dir + "/sweep.toml", out = dir + "/out";
+  // 5000 fines do not fit their insertion region: `sievelab run` fails at the start of that case
+  write_text(file, sweep_text("[[case]]\nlabel = \"a\"\n"
+                              "[[case]]\nlabel = \"too many fines\"\nclasses.fines.count = 5000\n"
+                              "[[case]]\nlabel = \"c\"\nwalls.floor.vibration.frequency = 20.0\n"));
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--jobs", "1", "--quiet"}, dir + "/log1"), 3) << read_text(dir + "/log1");
+  const Csv csv = read_csv(out + "/results.csv");
+  ASSERT_EQ(csv.rows.size(), 3u);
+  EXPECT_EQ(csv.rows[0].at("status"), "done");
+  EXPECT_EQ(csv.rows[1].at("status"), "failed");
+  EXPECT_EQ(csv.rows[2].at("status"), "done");  // ran after the failure
+  EXPECT_NE(csv.rows[1].at("error").find("insert.fines.region: placed"), std::string::npos) << csv.rows[1].at("error");
+  EXPECT_NE(csv.rows[1].at("error").find("found no free place"), std::string::npos);
+  EXPECT_EQ(csv.rows[1].at("vp"), "");
+  EXPECT_NE(csv.rows[2].at("vp"), "");
+  const nlohmann::json failed = read_json(out + "/failed.json");
+  ASSERT_EQ(failed.size(), 1u);
+  const std::string id = failed[0]["id"];
+  EXPECT_EQ(id, csv.rows[1].at("case_id"));
+  EXPECT_EQ(failed[0]["exit_code"], 1);
+  EXPECT_EQ(failed[0]["params"]["classes.fines.count"], 5000);
+  EXPECT_NE(failed[0]["log_tail"].get<std::string>().find("sievelab: error:"), std::string::npos);
+
+  // a rerun leaves it alone; --retry-failed runs it again from an empty folder
+  const std::string marker = out + "/cases/" + id + "/marker";
+  write_text(marker, "x");
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log2"), 3);
+  EXPECT_TRUE(fs::exists(marker));
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet", "--retry-failed"}, dir + "/log3"), 3);
+  EXPECT_FALSE(fs::exists(marker));
+  EXPECT_TRUE(fs::exists(out + "/cases/" + id + "/case_failed.json"));
+  EXPECT_EQ(read_csv(out + "/results.csv").rows[1].at("status"), "failed");
+}
+
+TEST(SweepFile, BaseSceneIsRelativeToTheSweepFile) {
+  const std::string dir = scratch_dir("relative");
+  fs::create_directories(dir + "/sweeps");
+  fs::copy_file(tiny_scene(), dir + "/base.toml");
+  write_text(dir + "/sweeps/s.toml", "[sweep]\nbase = \"../base.toml\"\n[grid]\nwalls.floor.vibration.frequency = [10.0]\n");
+  const std::string log = dir + "/log";
+  // run from another folder: the base is found next to the sweep file, not in the working folder
+  ASSERT_EQ(run_sievelab({"sweep", dir + "/sweeps/s.toml", "--dry-run"}, log), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find("base scene: " + dir + "/base.toml"), std::string::npos) << read_text(log);
+}
