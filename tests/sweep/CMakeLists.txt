@@ -7,6 +7,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/sweep_test_paths.hpp 
 "#pragma once
 #define SIEVELAB_EXE \"$<TARGET_FILE:sievelab>\"
 #define SIEVELAB_SWEEP_TEST_DATA \"${CMAKE_CURRENT_SOURCE_DIR}/data\"
+#define SIEVELAB_SWEEP_FILES \"${PROJECT_SOURCE_DIR}/scenarios/sweeps\"
 #define SIEVELAB_MPIEXEC \"${MPIEXEC_EXECUTABLE}\"
 ")
 

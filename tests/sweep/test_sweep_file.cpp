@@ -240,3 +240,15 @@ TEST(SweepFile, ValuesRoundTripThroughTomlText) {
   EXPECT_EQ(toml_float(5300.0), "5300.0");  // stays a TOML float
   EXPECT_EQ(toml_string("a \"b\"\\c\n"), "\"a \\\"b\\\"\\\\c\\n\"");
 }
+
+TEST(SweepFile, TheThesisSweepFilesLoadEveryCase) {
+  // scenarios/sweeps/: every case's scene loads (as --dry-run checks), in the numbers their comments give
+  const std::vector<std::pair<std::string, std::size_t>> files = {{"percolation_table3_2.toml", 294},
+                                                                  {"percolation_spontaneous.toml", 12},
+                                                                  {"single_deck_table4_3.toml", 588},
+                                                                  {"choking_table6_2.toml", 330}};
+  for (const auto& [name, n] : files) {
+    const std::vector<Case> cases = cases_with_scenes(load_sweep(std::string(SIEVELAB_SWEEP_FILES) + "/" + name));
+    EXPECT_EQ(cases.size(), n) << name;
+  }
+}
