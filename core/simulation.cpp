@@ -84,11 +84,35 @@ void copy_rows(const ParticleState& d, const ParticleState& t, int first_row, in
       });
 }
 
-// Wraps periodic coordinates into the box.
-void wrap_positions(const Box& box, const VecView& x, int np) {
+// any(s) = 1 for each scene s of a row flagged non-zero.
+void flag_scenes(const IntView& flagged, const IntView& scene, int np, const IntView& any) {
   Kokkos::parallel_for(
-      "sievelab::wrap", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        for (int a = 0; a < 3; ++a) x(i, a) = box.wrap(a, x(i, a));
+      "sievelab::scenes_of_rows", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        if (flagged(i) != 0) any(scene(i)) = 1;
+      });
+}
+
+int max_scene(const IntView& scene, int np) {
+  int top = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::max_scene", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i, int& m) {
+        if (scene(i) > m) m = scene(i);
+      },
+      Kokkos::Max<int>(top));
+  return top;
+}
+
+// For the particles of the scenes rebuilt (rb(scene) != 0): wrap periodic coordinates into the box and
+// take them as the build positions.
+void wrap_rebuilt(const Box& box, const VecView& x, const VecView& xb, const IntView& scene, const IntView& rb, int np) {
+  Kokkos::parallel_for(
+      "sievelab::wrap_rebuilt", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        if (rb(scene(i)) == 0) return;
+        for (int a = 0; a < 3; ++a) {
+          x(i, a) = box.wrap(a, x(i, a));
+          xb(i, a) = x(i, a);
+        }
       });
 }
 
@@ -144,12 +168,25 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
       friction_ = friction_ || l.mu_s > 0;
       rolling_ = rolling_ || l.mu_r > 0;
     }
-  for (auto& w : spec_.walls) {  // history slots: one per wall, five per deck (kokkos_kernels/walls.hpp)
-    w.slot = wall_slots_;
-    wall_slots_ += w.nslots();
+  // History columns: one per wall, five per deck (kokkos_kernels/walls.hpp); the walls shared by every
+  // scene first, then each scene's own from the same column on (a particle meets only its scene's walls).
+  int shared_slots = 0;
+  for (auto& w : spec_.walls) {
+    if (w.scene_id >= 0) continue;
+    w.slot = shared_slots;
+    shared_slots += w.nslots();
+  }
+  std::map<int, int> scene_slots;
+  wall_slots_ = shared_slots;
+  for (auto& w : spec_.walls) {
     moving_ = moving_ || w.vibrates();
+    if (w.scene_id < 0) continue;
+    w.slot = shared_slots + scene_slots[w.scene_id];
+    scene_slots[w.scene_id] += w.nslots();
+    wall_slots_ = std::max(wall_slots_, shared_slots + scene_slots[w.scene_id]);
   }
   upload(spec_);
+  update_scenes();
   spec_.particles.clear();  // the state lives in the Views from here on
   rebuild_neighbors();
   compute_forces(dt_);
@@ -184,6 +221,7 @@ void Simulation::upload(const SystemSpec& spec) {
   auto hwalls = Kokkos::create_mirror_view(walls_);
   for (int k = 0; k < nwalls_; ++k) hwalls(k) = spec.walls[k];
   Kokkos::deep_copy(walls_, hwalls);
+  motion_ = View<WallMotion*>("wall_motion", std::max(nwalls_, 1));
 
   list_.capacity = 8;
   list_.neigh = View<int**>("neigh", np_, list_.capacity);
@@ -291,7 +329,10 @@ int Simulation::add_particles(const std::vector<ParticleSpec>& particles) {
   Kokkos::resize(list_.hist, np_, list_.capacity);
   set_particle_rows(particles, old, first_tag);
   next_tag_ += n;
-  rebuild_neighbors();
+  update_scenes();
+  std::vector<int> rebuild(nscenes_, 0);
+  for (const auto& p : particles) rebuild[p.scene_id] = 1;
+  rebuild_scenes(IntView(), 0, rebuild);
   return first_tag;
 }
 
@@ -305,6 +346,7 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
   IntView hit("sink_hit", np_);  // sink index + 1, 0: kept
   auto x = s_.x;
   auto cls = s_.class_id;
+  auto scene = s_.scene_id;
   const int nsinks = static_cast<int>(sinks.size());
   const Box box = box_;
   int nhit = 0;
@@ -313,7 +355,7 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
       KOKKOS_LAMBDA(int i, int& count) {
         for (int k = 0; k < nsinks; ++k) {
           const Sink& sk = dsinks(k);
-          if (((sk.class_mask >> cls(i)) & 1u) == 0u) continue;
+          if (((sk.class_mask >> cls(i)) & 1u) == 0u || (sk.scene_id >= 0 && sk.scene_id != scene(i))) continue;
           const double c = !sk.in_deck_frame && box.periodic[sk.axis] ? box.wrap(sk.axis, x(i, sk.axis))
                                                                       : sk.coordinate(x(i, 0), x(i, 1), x(i, 2));
           if (c < sk.below || c > sk.above) {
@@ -345,23 +387,63 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
     r.v = h.v[k];
     out.push_back(r);
   }
-  rebuild_neighbors(hit, nhit);
+  rebuild_scenes(hit, nhit, scenes_of_rows(hit));
   return out;
 }
 
-void Simulation::rebuild_neighbors() { rebuild_neighbors(IntView(), 0); }
+std::vector<int> Simulation::scenes_of_rows(const IntView& flagged) const {
+  const IntView any("scene_flag", nscenes_);
+  flag_scenes(flagged, s_.scene_id, np_, any);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), any);
+  return std::vector<int>(h.data(), h.data() + nscenes_);
+}
 
-void Simulation::rebuild_neighbors(const IntView& drop, int ndrop) {
-  // 1. wrap periodic coordinates, 2. sort by cell (dropped rows last, then cut off), 3. build the half
-  // list, 4. carry the history over.
-  wrap_positions(box_, s_.x, np_);
+void Simulation::update_scenes() {
+  int top = max_scene(s_.scene_id, np_);
+  for (const auto& w : spec_.walls) top = std::max(top, w.scene_id);
+  const bool grew = top + 1 != nscenes_ || moved_.extent(0) == 0;
+  nscenes_ = top + 1;
+  if (!grew) return;
+  moved_ = IntView("scene_moved", nscenes_);
+  // the walls acting on each scene, in index order (shared ones in every scene's list)
+  std::vector<int> start(nscenes_ + 1, 0), list;
+  for (int s = 0; s < nscenes_; ++s) {
+    for (int k = 0; k < nwalls_; ++k)
+      if (spec_.walls[k].scene_id < 0 || spec_.walls[k].scene_id == s) list.push_back(k);
+    start[s + 1] = static_cast<int>(list.size());
+  }
+  scene_walls_.start = View<int*>("scene_wall_start", start.size());
+  scene_walls_.walls = View<int*>("scene_walls", std::max<std::size_t>(list.size(), 1));
+  auto hs = Kokkos::create_mirror_view(scene_walls_.start);
+  auto hw = Kokkos::create_mirror_view(scene_walls_.walls);
+  for (std::size_t k = 0; k < start.size(); ++k) hs(k) = start[k];
+  for (std::size_t k = 0; k < list.size(); ++k) hw(k) = list[k];
+  Kokkos::deep_copy(scene_walls_.start, hs);
+  Kokkos::deep_copy(scene_walls_.walls, hw);
+}
+
+void Simulation::rebuild_neighbors() { rebuild_scenes(IntView(), 0, std::vector<int>(nscenes_, 1)); }
+
+void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild) {
+  // 1. for the scenes rebuilt: wrap periodic coordinates, take the positions as the build positions;
+  // 2. sort by (scene, cell) of the build positions (dropped rows last, then cut off); 3. build the half
+  // list from the build positions; 4. carry the history over. A scene not rebuilt keeps its build
+  // positions, so its cells, its rows' order (the sort is stable) and its list come out as they were.
+  {
+    const IntView rb("scene_rebuild", nscenes_);
+    auto hrb = Kokkos::create_mirror_view(rb);
+    for (int s = 0; s < nscenes_; ++s) hrb(s) = s < static_cast<int>(rebuild.size()) ? rebuild[s] : 0;
+    Kokkos::deep_copy(rb, hrb);
+    wrap_rebuilt(box_, s_.x, s_.x_build, s_.scene_id, rb, np_);
+  }
   const double cutoff = 2.0 * r_max_ + skin_;
-  const CellGrid grid = make_cell_grid(box_, s_.x, np_, cutoff);
-  CellSort sorted = sort_by_cell(grid, s_.x, np_, drop);
+  const CellGrid grid = make_cell_grid(box_, s_.x_build, np_, cutoff, nscenes_);
+  CellSort sorted = sort_by_cell(grid, s_.x_build, s_.scene_id, np_, drop);
   np_ -= ndrop;
   const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
   s_.x = permuted(s_.x, perm);
+  s_.x_build = permuted(s_.x_build, perm);
   s_.v = permuted(s_.v, perm);
   s_.w = permuted(s_.w, perm);
   s_.radius = permuted(s_.radius, perm);
@@ -386,7 +468,7 @@ void Simulation::rebuild_neighbors(const IntView& drop, int ndrop) {
   for (;;) {
     fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), np_, fresh.capacity);
     fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), np_);
-    const int need = build_half_list(grid, box_, s_.x, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
+    const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
     if (need <= fresh.capacity) break;
     fresh.capacity = need + need / 4 + 1;
   }
@@ -397,9 +479,7 @@ void Simulation::rebuild_neighbors(const IntView& drop, int ndrop) {
     Kokkos::deep_copy(fresh.hist, 0.0);
   }
   list_ = fresh;
-  if (static_cast<int>(s_.x_build.extent(0)) != np_)
-    s_.x_build = VecView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "x_build"), np_);
-  Kokkos::deep_copy(s_.x_build, s_.x);
+  Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
 }
 
@@ -455,12 +535,12 @@ void Simulation::compute_forces(double history_dt) {
     wk.scene = s_.scene_id;
     wk.class_id = s_.class_id;
     wk.walls = walls_;
+    wk.motion = motion_;
+    wk.scene_walls = scene_walls_;
     wk.hist = s_.wall_hist;
     wk.coeffs = coeffs_;
-    wk.time = time_;
     wk.dt = history_dt;
-    wk.nwalls = nwalls_;
-    if (moving_) wk.set_motion(spec_.walls.data(), nwalls_);
+    if (moving_) compute_wall_motion(walls_, motion_, nwalls_, time_);
     max_ratio = std::max(max_ratio, reduce_max_walls(wk, np_, friction_, rolling_, moving_));
   }
   if (max_ratio > opt_.max_overlap_ratio) check_overlap(max_ratio);
@@ -472,15 +552,19 @@ void Simulation::step(long n) {
   for (int a = 0; a < 3; ++a) ip.g[a] = spec_.gravity[a];
   ip.lock_rotation = opt_.lock_rotation ? 1 : 0;
   const double half_skin2 = 0.25 * skin_ * skin_;
+  ip.half_skin2 = half_skin2;
   for (long k = 0; k < n; ++k) {
     KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia,
-                       s_.w_inv_norm, ip};
+                       s_.w_inv_norm, s_.scene_id, moved_, ip};
     StepMonitor mon;
     Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
     if (mon.nonfinite > 0) report_nonfinite();
     time_ += dt_;
     ++steps_;
-    if (mon.max_disp2 > half_skin2) rebuild_neighbors();
+    if (mon.max_disp2 > half_skin2) {  // the scenes that moved (flags set by the kick-drift kernel)
+      auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), moved_);
+      rebuild_scenes(IntView(), 0, std::vector<int>(h.data(), h.data() + nscenes_));
+    }
     compute_forces(dt_);
     KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};
     Kokkos::parallel_for("sievelab::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);

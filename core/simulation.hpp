@@ -32,6 +32,7 @@ struct SimOptions {
 // the deck at rest: "20 mm below the deck" or "past its discharge end" for an inclined deck.
 struct Sink {
   int axis = 2;
+  int scene_id = -1;  // −1: every scene of a batch
   double below = -1e300, above = 1e300;
   unsigned class_mask = ~0u;
   bool in_deck_frame = false;
@@ -85,7 +86,10 @@ class Simulation {
   int add_particles(const std::vector<ParticleSpec>& particles);
   // Removes the particles inside any sink and returns them (ordered by tag); sink = index into `sinks`.
   std::vector<RemovedParticle> apply_sinks(const std::vector<Sink>& sinks);
-  void rebuild_neighbors();  // also called automatically when some particle moved more than skin/2
+  // Rebuilds the neighbour list of every scene. A step rebuilds by itself, only the scenes of which some
+  // particle moved more than skin/2 (others keep their rows' order and their list: a batched scene runs as
+  // it runs alone); adding or removing particles rebuilds their scenes.
+  void rebuild_neighbors();
   void reset_history();      // forget every tangential displacement (particle–particle and particle–wall)
   // Recompute forces and torques from the current state without advancing the contact history (dt = 0 in
   // the ξ update of Eq. 4.4): what the last step computed, evaluated again, e.g. after a rebuild.
@@ -102,6 +106,8 @@ class Simulation {
   double dt_rule() const { return dt_rule_; }
   double skin() const { return skin_; }
   int size() const { return np_; }
+  // Scenes in the world: 1 + the largest scene_id of any particle or wall (kernels keep scenes apart).
+  int scenes() const { return nscenes_; }
   long rebuilds() const { return rebuilds_; }
   const Box& box() const { return box_; }
   const ParticleState& state() const { return s_; }
@@ -120,7 +126,10 @@ class Simulation {
 
  private:
   void upload(const SystemSpec& spec);
-  void rebuild_neighbors(const IntView& drop, int ndrop);
+  // Rebuilds the scenes s with rebuild[s] != 0 (dropping the rows flagged in `drop`, all of such scenes).
+  void rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild);
+  void update_scenes();  // nscenes_, the per-scene wall lists and flags, after particles or walls changed
+  std::vector<int> scenes_of_rows(const IntView& rows_flagged) const;  // flag per scene of any flagged row
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
@@ -132,7 +141,8 @@ class Simulation {
   Box box_;
   int np_ = 0;
   int nwalls_ = 0;
-  int wall_slots_ = 0;  // Σ nslots() over the walls: columns of wall_hist
+  int wall_slots_ = 0;  // columns of wall_hist: the shared walls' slots, then the most of any one scene
+  int nscenes_ = 1;
   double dt_ = 0, dt_rule_ = 0, skin_ = 0, time_ = 0;
   long steps_ = 0, rebuilds_ = 0;
   int next_tag_ = 0;
@@ -142,6 +152,9 @@ class Simulation {
   NeighborList list_;
   View<PairCoeffs**> coeffs_;
   View<Wall*> walls_;
+  View<WallMotion*> motion_;
+  SceneWalls scene_walls_;
+  IntView moved_;  // per scene: some particle moved more than skin/2 this step
   ScatterVec force_scatter_, torque_scatter_;
 };
 

@@ -144,6 +144,7 @@ void Simulation::load_state(const ArchiveReader& r) {
     throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
   force_scatter_ = ScatterVec(s_.force);
   torque_scatter_ = ScatterVec(s_.torque);
+  update_scenes();
 }
 
 }  // namespace sievelab

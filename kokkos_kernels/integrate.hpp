@@ -22,14 +22,17 @@ struct StepMonitor {
 
 struct IntegrateParams {
   double dt = 0;
+  double half_skin2 = 0;  // (skin/2)²: a particle that moved farther marks its scene for a rebuild
   double g[3] = {0, 0, 0};
   int lock_rotation = 0;
 };
 
 // Half kick with the last forces, drift, then zero the force and torque arrays for the next accumulation.
+// moved(s) is set for a scene s of which some particle moved more than skin/2 since its last build.
 struct KickDriftKernel {
   VecView x, v, w, force, torque, x_build;
   ScalarView inv_mass, inv_inertia, w_inv_norm;
+  IntView scene, moved;
   IntegrateParams p;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, StepMonitor& mon) const {
@@ -51,6 +54,7 @@ struct KickDriftKernel {
     const double w2 = w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2);
     w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
+    if (d2 > p.half_skin2) moved(scene(i)) = 1;  // every writer writes 1
     if (bad) mon.nonfinite += 1;
   }
 };

@@ -17,12 +17,25 @@ struct NeighborList {
   int capacity = 0;
 };
 
-// A regular grid of cells at least one cut-off wide (cut-off = 2·r_max + skin).
+// A regular grid of cells at least one cut-off wide (cut-off = 2·r_max + skin), one copy per scene: the
+// cell of a particle is (its scene, its place), so that scenes batched in one world (each particle
+// carries its scene_id) never share a cell and a search never looks at another scene's particles.
+// Worlds of very many tiny scenes (one sphere each: a test of independent drops) would make too many
+// cells; they share one grid (nscenes = 1 here) and the search skips other scenes' particles.
+//
+// Along a non-periodic axis the cells lie on a fixed lattice (anchored at the box's lower end, or at 0 for
+// an unbounded axis, exactly one cut-off wide) and the grid covers the lattice cells the particles
+// occupy, so a particle's cell, and the order of cells, do not depend on where the other particles (or
+// other scenes) are. A scene's sort order and neighbour list then depend on its own particles only: a
+// batched scene runs bit for bit as it runs alone (Serial). Only a very sparse, tall world (more than
+// 1024 cells along an axis) widens its cells and leaves the lattice.
 struct CellGrid {
-  double lo[3] = {0, 0, 0};
+  double lo[3] = {0, 0, 0};      // lower end of cell 0 (lattice anchor; periodic: the box)
   double size[3] = {1, 1, 1};
+  int first[3] = {0, 0, 0};      // lattice index of cell 0 (non-periodic axes)
   int n[3] = {1, 1, 1};
   int periodic[3] = {0, 0, 0};
+  int nscenes = 1;
 
   KOKKOS_INLINE_FUNCTION int coord(int a, double c) const {
     int k = static_cast<int>(Kokkos::Experimental::floor((c - lo[a]) / size[a]));
@@ -30,43 +43,62 @@ struct CellGrid {
       k %= n[a];
       if (k < 0) k += n[a];
     } else {
+      k -= first[a];
       k = k < 0 ? 0 : (k >= n[a] ? n[a] - 1 : k);
     }
     return k;
   }
   KOKKOS_INLINE_FUNCTION int index(int cx, int cy, int cz) const { return (cz * n[1] + cy) * n[0] + cx; }
+  // Cells of one scene; the cell of (scene, cx, cy, cz) is scene · count() + index(cx, cy, cz).
   int count() const { return n[0] * n[1] * n[2]; }
+  int total() const { return nscenes * count(); }
+  KOKKOS_INLINE_FUNCTION int scene_base(int scene) const { return nscenes > 1 ? scene * n[0] * n[1] * n[2] : 0; }
 };
 
-// Chooses the grid: periodic axes span the box; other axes span the particles' bounding box.
-inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double cutoff) {
+// Chooses the grid: periodic axes span the box; other axes span the lattice cells of the particles'
+// bounding box (of x, the positions the list is built from).
+inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double cutoff, int nscenes = 1) {
   CellGrid g;
   for (int a = 0; a < 3; ++a) {
-    double lo = box.lo[a], hi = box.hi[a];
-    if (!box.periodic[a]) {
-      Kokkos::MinMaxScalar<double> mm;
-      Kokkos::parallel_reduce(
-          "sievelab::bbox", Kokkos::RangePolicy<ExecSpace>(0, np),
-          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& r) {
-            const double c = x(i, a);
-            if (c < r.min_val) r.min_val = c;
-            if (c > r.max_val) r.max_val = c;
-          },
-          Kokkos::MinMax<double>(mm));
-      lo = mm.min_val;
-      hi = mm.max_val + 1e-12 * (1.0 + Kokkos::Experimental::fabs(mm.max_val));
-      if (np == 0) lo = hi = 0.0;
-    }
-    const double len = hi - lo;
-    int n = static_cast<int>(len / cutoff);
-    if (n < 1) n = 1;
-    if (n > 1024) n = 1024;  // very sparse, very tall domains: keep the grid small
-    g.lo[a] = lo;
-    g.n[a] = n;
-    g.size[a] = box.periodic[a] ? len / n : (len > 0 ? len / n : 1.0);
-    if (!box.periodic[a] && g.size[a] < cutoff) g.size[a] = cutoff;
     g.periodic[a] = box.periodic[a];
+    if (box.periodic[a]) {
+      const double len = box.hi[a] - box.lo[a];
+      int n = static_cast<int>(len / cutoff);
+      if (n < 1) n = 1;
+      if (n > 1024) n = 1024;
+      g.lo[a] = box.lo[a];
+      g.n[a] = n;
+      g.size[a] = len / n;
+      continue;
+    }
+    Kokkos::MinMaxScalar<double> mm;
+    Kokkos::parallel_reduce(
+        "sievelab::bbox", Kokkos::RangePolicy<ExecSpace>(0, np),
+        KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& r) {
+          const double c = x(i, a);
+          if (c < r.min_val) r.min_val = c;
+          if (c > r.max_val) r.max_val = c;
+        },
+        Kokkos::MinMax<double>(mm));
+    if (np == 0) mm.min_val = mm.max_val = 0.0;
+    const double anchor = box.lo[a] > -1e300 && box.lo[a] < 1e300 ? box.lo[a] : 0.0;
+    const double k0 = Kokkos::Experimental::floor((mm.min_val - anchor) / cutoff);
+    const double k1 = Kokkos::Experimental::floor((mm.max_val - anchor) / cutoff);
+    if (k1 - k0 < 1024 && k0 > -1e9 && k1 < 1e9) {  // on the lattice
+      g.lo[a] = anchor;
+      g.size[a] = cutoff;
+      g.first[a] = static_cast<int>(k0);
+      g.n[a] = static_cast<int>(k1 - k0) + 1;
+    } else {  // very sparse, very tall: 1024 wider cells over the bounding box
+      g.lo[a] = mm.min_val;
+      g.n[a] = 1024;
+      g.size[a] = (mm.max_val - mm.min_val) * (1.0 + 1e-12) / 1024.0;
+      g.first[a] = 0;
+    }
   }
+  // a grid per scene unless that makes far more cells than particles
+  const double cells = static_cast<double>(g.count()) * (nscenes < 1 ? 1 : nscenes);
+  g.nscenes = nscenes > 1 && cells <= (8.0 * np > 1048576.0 ? 8.0 * np : 1048576.0) ? nscenes : 1;
   return g;
 }
 
@@ -78,19 +110,22 @@ struct CellSort {
 };
 
 // Rows flagged in `drop` (non-zero; an empty view drops none) go to one extra bin after the last cell, so
-// the first np − dropped rows of the permutation are the kept particles in cell order.
-inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, int np, const IntView& drop = IntView()) {
+// the first np − dropped rows of the permutation are the kept particles in cell order. The sort is stable
+// on Serial (rows of a cell keep their order), which the bit-for-bit batching relies on.
+inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, const IntView& scene, int np,
+                             const IntView& drop = IntView()) {
   using KeyView = View<int*>;
   KeyView keys(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sievelab::cell_key"), np);
   const bool any_drop = drop.extent(0) > 0;
-  const int dropped_bin = g.count();
+  const int dropped_bin = g.total();
   Kokkos::parallel_for(
       "sievelab::cell_key", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        keys(i) = any_drop && drop(i) != 0 ? dropped_bin
-                                           : g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
+        keys(i) = any_drop && drop(i) != 0
+                      ? dropped_bin
+                      : g.scene_base(scene(i)) + g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
       });
   Kokkos::BinSort<KeyView, Kokkos::BinOp1D<KeyView>> sorter(
-      keys, Kokkos::BinOp1D<KeyView>(g.count() + 1, 0, g.count() + 1), false);
+      keys, Kokkos::BinOp1D<KeyView>(g.total() + 1, 0, g.total() + 1), false);
   sorter.create_permute_vector();
   return {sorter.get_permute_vector(), sorter.get_bin_offsets(), sorter.get_bin_count()};
 }
@@ -164,11 +199,11 @@ inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, 
                 }
               }
               if (!inside) continue;
-              const int cell = g.index(cc[0], cc[1], cc[2]);
+              const int cell = g.scene_base(si) + g.index(cc[0], cc[1], cc[2]);
               const int begin = static_cast<int>(cell_start(cell));
               const int end = begin + cell_count(cell);
               for (int j = begin; j < end; ++j) {
-                if (j <= i || scene(j) != si) continue;
+                if (j <= i || scene(j) != si) continue;  // (other scenes only where they share the grid)
                 const Vec3 d = box.min_image(xi - load(x, j));
                 const double cut = ri + radius(j) + skin;
                 if (dot(d, d) < cut * cut) {

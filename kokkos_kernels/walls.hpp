@@ -32,7 +32,7 @@ struct Wall {
   double radius = 0;              // cylinder radius
   double axial_min = -1e300, axial_max = 1e300;  // cylinder extent along n, measured from p
   DeckGeometry deck;              // deck (its origin is relative to p, which holds the world origin)
-  int slot = 0;                   // first tangential-history slot of this wall (set by the Simulation)
+  int slot = 0;                   // first tangential-history column of this wall (set by the Simulation)
   // vibration
   double amplitude = 0, frequency = 0, start_time = 0;
   Vec3 dir{0, 0, 1};
@@ -78,8 +78,8 @@ struct Wall {
 
   // The largest overlap of any slot (and its normal): what overlap limits and contact counts look at.
   KOKKOS_INLINE_FUNCTION double max_overlap(Vec3 c, double r, double t, Vec3& normal) const {
-    double delta[kMaxWallSlots];
-    Vec3 n[kMaxWallSlots];
+    double delta[kMaxWallSlots] = {-1.0, -1.0, -1.0, -1.0, -1.0};
+    Vec3 n[kMaxWallSlots] = {};
     contacts(c, r, t, delta, n);
     int best = 0;
     for (int k = 1; k < nslots(); ++k)
@@ -165,13 +165,26 @@ template <bool Friction, bool Rolling, bool Moving>
 struct TagWall {};
 
 // A wall's displacement and velocity at the current time: the same for every particle, so computed once
-// per step on the host (sin and cos per particle and wall otherwise dominate a screen's step).
+// per step by a small kernel (sin and cos per particle and wall otherwise dominate a screen's step).
 struct WallMotion {
   Vec3 offset{0, 0, 0}, velocity{0, 0, 0};
 };
-constexpr int kMaxMotionWalls = 16;  // walls beyond these compute their motion per particle
 
-// Particle–wall forces, one thread per particle, each looping over the (few) walls.
+inline void compute_wall_motion(const View<Wall*>& walls, const View<WallMotion*>& motion, int nwalls, double t) {
+  Kokkos::parallel_for(
+      "sievelab::wall_motion", Kokkos::RangePolicy<ExecSpace>(0, nwalls),
+      KOKKOS_LAMBDA(int k) { motion(k) = {walls(k).offset(t), walls(k).velocity(t)}; });
+}
+
+// The walls that act on each scene, in index order (compressed rows: those of scene s are
+// scene_walls(start(s)) .. scene_walls(start(s + 1) − 1)): a particle loops over its own scene's walls
+// and the shared ones (scene_id −1), not over the walls of every scene of a batch.
+struct SceneWalls {
+  View<int*> start;  // nscenes + 1
+  View<int*> walls;
+};
+
+// Particle–wall forces, one thread per particle, each looping over the (few) walls of its scene.
 struct WallForceKernel {
   using value_type = double;  // the reduced largest overlap ratio
   VecView x, v, w, force, torque;
@@ -179,16 +192,11 @@ struct WallForceKernel {
   ScalarView radius, mass;
   IntView material, scene, class_id;
   View<Wall*> walls;
+  View<WallMotion*> motion;  // of every wall at `time` (compute_wall_motion)
+  SceneWalls scene_walls;
   HistoryView hist;  // (particle, wall slot)
   View<PairCoeffs**> coeffs;  // (particle material, wall material)
-  double time = 0, dt = 0;
-  int nwalls = 0;
-  WallMotion motion[kMaxMotionWalls];  // of walls 0 .. kMaxMotionWalls − 1 at `time` (set_motion)
-
-  void set_motion(const Wall* host_walls, int n) {
-    for (int k = 0; k < n && k < kMaxMotionWalls; ++k)
-      motion[k] = {host_walls[k].offset(time), host_walls[k].velocity(time)};
-  }
+  double dt = 0;
 
   template <bool Friction, bool Rolling, bool Moving>
   KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int i,
@@ -197,13 +205,14 @@ struct WallForceKernel {
     const double ri = radius(i);
     Vec3 f{0, 0, 0}, t{0, 0, 0};
     bool touched = false;
-    for (int k = 0; k < nwalls; ++k) {
+    const int si = scene(i);
+    for (int e = scene_walls.start(si); e < scene_walls.start(si + 1); ++e) {
+      const int k = scene_walls.walls(e);
       const Wall& wall = walls(k);
-      if (!wall.acts_on(scene(i), class_id(i))) continue;
+      if (!wall.acts_on(si, class_id(i))) continue;
       double deltas[kMaxWallSlots];
       Vec3 normals[kMaxWallSlots];
-      const bool cached = k < kMaxMotionWalls;
-      const Vec3 off = !Moving ? Vec3{0, 0, 0} : (cached ? motion[k].offset : wall.offset(time));
+      const Vec3 off = !Moving ? Vec3{0, 0, 0} : motion(k).offset;
       wall.contacts_displaced(xi, ri, off, deltas, normals);
       for (int slot = 0; slot < wall.nslots(); ++slot) {
       const int hs = wall.slot + slot;
@@ -219,7 +228,7 @@ struct WallForceKernel {
       const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
       const Vec3 wi = load(w, i);
       const PairCoeffs c = coeffs(material(i), wall.material);
-      const Vec3 vw = !Moving ? Vec3{0, 0, 0} : (cached ? motion[k].velocity : wall.velocity(time));
+      const Vec3 vw = !Moving ? Vec3{0, 0, 0} : motion(k).velocity;
       const Vec3 vrel = vi - vw - ri * cross(wi, n);
       const double vn = dot(vrel, n);
       const double fn = normal_force(c, ri, mass(i), delta, vn);

@@ -145,7 +145,7 @@ void SuperellipseDem2D::rebuild_neighbors() {
   // (growing it until it fits), carry the pair history over.
   const double cutoff = 2.0 * r_max_ + skin_;
   const CellGrid grid = make_cell_grid(box_, x_, np_, cutoff);
-  CellSort sorted = sort_by_cell(grid, x_, np_);
+  CellSort sorted = sort_by_cell(grid, x_, scene_, np_);  // one scene: scene_ is zero
   View<const SortIndex*> perm = sorted.perm;
   x_ = permuted(x_, perm);
   v_ = permuted(v_, perm);
@@ -234,10 +234,12 @@ void SuperellipseDem2D::step(long n) {
   ip.g[1] = -setup_.gravity;
   ip.g[2] = 0.0;
   const double half_skin2 = 0.25 * skin_ * skin_;
+  ip.half_skin2 = half_skin2;
+  const IntView moved("se_moved", 1);  // one scene: the whole system rebuilds (max_disp2 below)
   for (long k = 0; k < n; ++k) {
     // The sphere code's velocity Verlet (Eq. 4.1, 4.2): half kick + drift, forces, half kick. Only omega_z is
     // ever non-zero, so w(i, 2) follows T_z / I_zz; the orientation drifts with the half-kicked omega.
-    KickDriftKernel kd{x_, v_, w_, force_, torque_, x_build_, inv_mass_, inv_inertia_, w_inv_norm_, ip};
+    KickDriftKernel kd{x_, v_, w_, force_, torque_, x_build_, inv_mass_, inv_inertia_, w_inv_norm_, scene_, moved, ip};
     StepMonitor mon;
     Kokkos::parallel_reduce("sievelab::superellipse::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
     Kokkos::parallel_for("sievelab::superellipse::orientation", Kokkos::RangePolicy<ExecSpace>(0, np_),

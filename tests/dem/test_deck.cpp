@@ -121,8 +121,8 @@ TEST(DeckContact, ClosestPointOfThePlateAtAnyPositionAndInclination) {
       ASSERT_NEAR(delta, r - dist, 1e-12) << "phi " << phi << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
       const Vec3 ref = world(g, (p[0] - q[0]) / dist, (p[1] - q[1]) / dist, (p[2] - q[2]) / dist);
       ASSERT_NEAR(dot(n, ref), 1.0, 1e-9) << "normal at (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
-      double deltas[kMaxWallSlots];
-      Vec3 normals[kMaxWallSlots];
+      double deltas[kMaxWallSlots] = {};
+      Vec3 normals[kMaxWallSlots] = {};
       w.contacts(world(g, p[0], p[1], p[2]), r, 0.0, deltas, normals);
       int in_contact = 0;
       for (double d : deltas) in_contact += d > 0;

@@ -1,0 +1,155 @@
+// Scenes batched in one world (issue 9): a scene run among others, in the same space, with their own
+// vibrating floors, particles added and removed mid-run, and neighbour rebuilds at other steps than its
+// own, moves exactly as it moves alone. On Serial bit for bit: its cells, rows' order, neighbour lists
+// and wall loop are its own (kokkos_kernels/neighbor_list.hpp, walls.hpp). On backends that sum contact
+// forces with atomics or per-thread copies (OpenMP, CUDA) two runs of even one scene differ by round-off
+// that the contacts amplify; there the bound is on a short run (see BatchedScenes.WithinRoundOff).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/scenes/settle.hpp"
+#include "core/simulation.hpp"
+#include "tests/common/backend.hpp"
+
+using namespace sievelab;
+
+namespace {
+
+constexpr int kPerScene = 300;
+constexpr int kAdded = 5;
+
+// The settle scene (core/scenes/settle.hpp) shrunk to 300 spheres in a 12 mm box, its floor vibrated.
+SystemSpec one_scene(double jitter, double amplitude, double frequency) {
+  SettleParams p;
+  p.n = kPerScene;
+  p.side = 0.012;
+  p.jitter = jitter;
+  SystemSpec s = settle_scene(p);
+  for (Wall& w : s.walls) set_vibration(w, amplitude, frequency, {0, 0, 1}, 0.0);
+  return s;
+}
+
+// Spheres dropped onto scene `scene` mid-run (high above its bed: z = 60 mm).
+std::vector<ParticleSpec> late_spheres(int scene, double shift) {
+  std::vector<ParticleSpec> ps(kAdded);
+  for (int k = 0; k < kAdded; ++k) {
+    ps[k].x = {0.001 + 0.0022 * k + shift, 0.006, 0.060};
+    ps[k].v = {0.0, 0.0, -0.5};
+    ps[k].radius = 0.001;
+    ps[k].scene_id = scene;
+  }
+  return ps;
+}
+
+struct SceneARun {
+  HostSnapshot scene_a;  // scene A's particles, tags as in the run alone
+  long rebuilds = 0;
+  long contacts = 0;     // particle–particle contacts of scene A at the end (alone)
+};
+
+// Scene A (jitter 0.1 mm, A = 0.5 mm at 40 Hz) alone, for `steps` steps, spheres added at steps / 2.
+SceneARun alone(long steps) {
+  SystemSpec s = one_scene(1e-4, 5e-4, 40);
+  Simulation sim(s);
+  sim.step(steps / 2);
+  sim.add_particles(late_spheres(0, 0.0));
+  sim.step(steps - steps / 2);
+  std::vector<int> pc, wc;
+  sim.contact_counts(pc, wc);
+  long contacts = 0;
+  for (int c : pc) contacts += c;
+  return {sim.snapshot(), sim.rebuilds(), contacts / 2};
+}
+
+// The world: B (scene 0), A (scene 1), C (scene 2), overlapping in space; B and C shaken harder; at
+// steps / 2, C gets spheres, then A gets its own, and a sink takes C's new spheres one step later.
+SceneARun batched(long steps) {
+  SystemSpec world = one_scene(1e-4, 0, 0);  // box and materials; particles and walls replaced below
+  world.particles.clear();
+  world.walls.clear();
+  const SystemSpec scenes[3] = {one_scene(2e-4, 1.5e-3, 25), one_scene(1e-4, 5e-4, 40), one_scene(2.2e-4, 1e-3, 60)};
+  for (int k = 0; k < 3; ++k) {
+    for (ParticleSpec p : scenes[k].particles) {
+      p.scene_id = k;
+      world.add_particle(p);
+    }
+    for (Wall w : scenes[k].walls) {
+      w.scene_id = k;
+      world.add_wall(w);
+    }
+  }
+  Simulation sim(world);
+  EXPECT_EQ(sim.scenes(), 3);
+  sim.step(steps / 2);
+  sim.add_particles(late_spheres(2, 0.001));
+  const int first_a = sim.add_particles(late_spheres(1, 0.0));
+  sim.step(1);
+  Sink sink;
+  sink.axis = 2;
+  sink.above = 0.055;  // above the lattice (48 mm), below the new spheres
+  sink.scene_id = 2;
+  const auto removed = sim.apply_sinks({sink});
+  EXPECT_EQ(static_cast<int>(removed.size()), kAdded);  // C's new spheres, nobody of A's
+  for (const auto& r : removed) EXPECT_EQ(r.scene_id, 2);
+  sim.step(steps - steps / 2 - 1);
+  const HostSnapshot h = sim.snapshot();
+  SceneARun out;
+  out.rebuilds = sim.rebuilds();
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (h.scene_id[i] != 1) continue;
+    const int t = h.tag[i];
+    out.scene_a.x.push_back(h.x[i]);
+    out.scene_a.v.push_back(h.v[i]);
+    out.scene_a.w.push_back(h.w[i]);
+    out.scene_a.tag.push_back(t < 2 * kPerScene ? t - kPerScene : t - first_a + kPerScene);
+  }
+  return out;
+}
+
+double worst_difference(const SceneARun& a, const SceneARun& b, bool& same_bits) {
+  same_bits = true;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.scene_a.x.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      same_bits = same_bits && a.scene_a.x[i][c] == b.scene_a.x[i][c] && a.scene_a.v[i][c] == b.scene_a.v[i][c] &&
+                  a.scene_a.w[i][c] == b.scene_a.w[i][c];
+      worst = std::max(worst, std::fabs(a.scene_a.x[i][c] - b.scene_a.x[i][c]));
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST(BatchedScenes, SceneInABatchRunsBitForBitAsAlone) {
+  if (!test::is_serial()) GTEST_SKIP() << "bit for bit only on Serial (fixed summation order)";
+  const long steps = 20000;  // 0.04 s: the bed has landed on the shaken floor and is in contact
+  const SceneARun a = alone(steps), b = batched(steps);
+  ASSERT_EQ(a.scene_a.x.size(), static_cast<std::size_t>(kPerScene + kAdded));
+  ASSERT_EQ(b.scene_a.x.size(), a.scene_a.x.size());
+  for (std::size_t i = 0; i < a.scene_a.tag.size(); ++i) ASSERT_EQ(a.scene_a.tag[i], b.scene_a.tag[i]);
+  // the world rebuilt at other steps too (B and C move differently), so the equality is not trivial
+  EXPECT_GT(b.rebuilds, a.rebuilds);
+  EXPECT_GT(a.rebuilds, 10);
+  EXPECT_GT(a.contacts, 50);  // a shaken bed in contact: friction and wall history took part
+  bool same = false;
+  const double worst = worst_difference(a, b, same);
+  std::printf("[ batch ] %ld rebuilds alone, %ld in the world, %ld contacts in A; worst position difference %.3e m\n",
+              a.rebuilds, b.rebuilds, a.contacts, worst);
+  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+}
+
+// Other backends: over 300 steps (the spheres fall and the first ones land) the round-off of unordered
+// force sums stays far below 1 nm (the run alone against itself differs by as much); 1e-9 m is 1e-6 of a
+// diameter, and a scene mixed up with another (a wrong wall, a neighbour of another scene) would move it
+// by millimetres.
+TEST(BatchedScenes, WithinRoundOff) {
+  const long steps = 300;
+  const SceneARun a = alone(steps), b = batched(steps);
+  ASSERT_EQ(b.scene_a.x.size(), a.scene_a.x.size());
+  bool same = false;
+  const double worst = worst_difference(a, b, same);
+  std::printf("[ batch ] %ld steps: worst position difference %.3e m (%s)\n", steps, worst,
+              same ? "bit for bit" : "round-off");
+  EXPECT_LT(worst, 1e-9);
+}
