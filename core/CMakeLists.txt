@@ -12,6 +12,7 @@ add_library(sievelab_core STATIC
   run/screen_tracker.cpp
   run/run_directory.cpp
   run/scene_run.cpp
+  run/batch_world.cpp
 )
 target_include_directories(sievelab_core PUBLIC ${PROJECT_SOURCE_DIR})
 add_subdirectory(io)

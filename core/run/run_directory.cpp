@@ -14,15 +14,15 @@ std::string RunPaths::snapshot_name(long step) const {
   return name;
 }
 
-XdmfFrame write_snapshot(const RunPaths& paths, const Simulation& sim, const std::string& scene_name) {
-  const HostSnapshot h = sim.snapshot();
+XdmfFrame write_snapshot(const RunPaths& paths, const HostSnapshot& h, const Box& box, long step, double time,
+                         const std::string& scene_name) {
   ParticleFrame f;
-  f.step = sim.steps();
-  f.time = sim.time();
+  f.step = step;
+  f.time = time;
   for (int a = 0; a < 3; ++a) {
-    f.box_lo[a] = sim.box().lo[a];
-    f.box_hi[a] = sim.box().hi[a];
-    f.periodic[a] = sim.box().periodic[a] != 0;
+    f.box_lo[a] = box.lo[a];
+    f.box_hi[a] = box.hi[a];
+    f.periodic[a] = box.periodic[a] != 0;
   }
   f.position = h.x;
   f.velocity = h.v;
@@ -36,12 +36,12 @@ XdmfFrame write_snapshot(const RunPaths& paths, const Simulation& sim, const std
   meta.creator_version = SIEVELAB_VERSION_STRING;
   meta.scene = scene_name;
   std::filesystem::create_directories(paths.snapshots_dir());
-  const std::string rel = paths.snapshot_name(sim.steps());
+  const std::string rel = paths.snapshot_name(step);
   write_h5md_frame(paths.dir + "/" + rel, f, meta);
   XdmfFrame x;
   x.h5_file = rel;
   x.n = static_cast<long>(h.size());
-  x.time = sim.time();
+  x.time = time;
   return x;
 }
 

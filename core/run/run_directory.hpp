@@ -35,7 +35,8 @@ struct RunPaths {
   std::string snapshot_name(long step) const;  // relative to dir
 };
 
-// Writes snapshots/snap_<step>.h5 of the current state and returns its XDMF entry.
-XdmfFrame write_snapshot(const RunPaths& paths, const Simulation& sim, const std::string& scene_name);
+// Writes snapshots/snap_<step>.h5 of particles `h` (a scene's, at `step` and `time`) and returns its XDMF entry.
+XdmfFrame write_snapshot(const RunPaths& paths, const HostSnapshot& h, const Box& box, long step, double time,
+                         const std::string& scene_name);
 
 }  // namespace sievelab

@@ -18,6 +18,7 @@
 #include "core/run/percolation_tracker.hpp"
 #include "core/run/screen_tracker.hpp"
 #include "core/run/run_directory.hpp"
+#include "core/run/batch_world.hpp"
 #include "core/run/scene_build.hpp"
 #include "core/version.hpp"
 
@@ -141,145 +142,110 @@ const WallSpec* bed_vibration(const SceneSpec& s) {
   return nullptr;
 }
 
-RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunPaths& paths) {
-  const auto t_start = Clock::now();
-
-  const BuiltScene built = build_scene(scene);
-  Simulation sim(built.system, built.options);
+// One scene's part of a run: its trackers, feeders, insertions, time series and run directory, on a
+// world it may share with other scenes (batch_world.hpp). `view` is the scene's particles as they are
+// during a tick (local tags), kept current through sinks and additions.
+struct SceneDriver {
+  const SceneSpec& scene;
+  RunOptions opt;
+  RunPaths paths;
+  int index = 0;
+  const BuiltScene& built;
+  int material_offset = 0;
+  int sink_offset = 0;
   std::optional<PercolationTracker> perc;
-  if (scene.percolation.enabled) perc.emplace(scene);
   std::optional<ScreenTracker> screen;
-  if (scene.screen.enabled) screen.emplace(scene, built);
   std::vector<Feeder> feeders;
-  for (std::size_t k = 0; k < scene.feeds.size(); ++k) feeders.emplace_back(scene, static_cast<int>(k));
-
-  const double dt = sim.dt();
-  const long total = static_cast<long>(std::ceil(scene.duration / dt - 1e-9));
-  const long tick = std::max(1L, std::lround(scene.outputs.observer_interval / dt));
-  const long snap_ticks = scene.outputs.snapshot_interval > 0
-                              ? std::max(1L, std::lround(scene.outputs.snapshot_interval / (tick * dt)))
-                              : 0;
-  std::vector<long> insert_step;  // insertions happen at the first observer sample at or after their time
-  for (const auto& ins : scene.inserts)
-    insert_step.push_back(static_cast<long>(std::ceil(ins.time / dt / tick - 1e-9)) * tick);
-
+  std::vector<long> insert_step;
   DriverState st;
-  auto insert_due = [&]() {
-    while (st.next_insert < static_cast<int>(scene.inserts.size()) && insert_step[st.next_insert] <= sim.steps()) {
-      const InsertSpec& ins = scene.inserts[st.next_insert];
-      const auto ps = insertion_particles(scene, st.next_insert, sim.snapshot());
-      const int first = sim.add_particles(ps);
-      if (perc && ins.class_name == scene.percolation.percolating_class) {
-        std::vector<int> tags(ps.size());
-        for (std::size_t i = 0; i < ps.size(); ++i) tags[i] = first + static_cast<int>(i);
-        perc->on_release(sim.snapshot(), tags, sim.time());
-      }
-      ++st.next_insert;
-    }
-    for (Feeder& f : feeders) {
-      const auto ps = f.due(sim.time(), sim.snapshot());
-      if (ps.empty()) continue;
-      const int first = sim.add_particles(ps);
-      if (!screen) continue;
-      std::vector<int> tags(ps.size()), cls(ps.size());
-      for (std::size_t i = 0; i < ps.size(); ++i) tags[i] = first + static_cast<int>(i), cls[i] = ps[i].class_id;
-      screen->on_fed(tags, cls);
-    }
-  };
-  auto snapshot = [&]() {
-    if (!scene.outputs.snapshots) return;
-    if (!st.frames.empty() && st.frames.back().time == sim.time()) return;
-    st.frames.push_back(write_snapshot(paths, sim, scene.name));
-    write_xdmf_series(paths.xdmf(), st.frames);
-  };
-  auto checkpoint = [&]() {
-    ArchiveWriter w;
-    sim.save_state(w);
-    DriverState copy = st;
-    copy.wall_before = st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
-    w.put_string("driver", copy.to_json().dump());
-    w.put_string("scene", scene.resolved_json);
-    if (perc) w.put_string("percolation", perc->state().dump());
-    if (screen) w.put_string("screen", screen->state().dump());
-    nlohmann::json fs = nlohmann::json::array();
-    for (const Feeder& f : feeders) fs.push_back(f.state());
-    w.put_string("feeders", fs.dump());
-    write_file_atomic(paths.checkpoint(), w.bytes());
-    write_series(paths, st, perc ? &*perc : nullptr, screen ? &*screen : nullptr);
-  };
+  SceneTags tags;
+  HostSnapshot view;
 
-  if (opt.resume) {
-    const ArchiveReader r = ArchiveReader::from_file(paths.checkpoint());
-    if (r.string("scene") != scene.resolved_json)
-      throw InputError(paths.checkpoint() + ": was written for a different scene (or different overrides) than " +
-                       opt.scene_source);
-    sim.load_state(r);
-    st.from_json(nlohmann::json::parse(r.string("driver")));
-    if (perc) perc->restore(nlohmann::json::parse(r.string("percolation")));
-    if (screen) screen->restore(nlohmann::json::parse(r.string("screen")));
-    const nlohmann::json fs = nlohmann::json::parse(r.string("feeders"));
-    for (std::size_t k = 0; k < feeders.size(); ++k) feeders[k].restore(fs.at(k));
-    if (opt.progress) std::cerr << "sievelab run: resuming at t = " << sim.time() << " s (step " << sim.steps() << ")\n";
-  } else {
-    // Later insertions are tried once now, into an empty domain, so that particles that cannot fit their
-    // region are reported before the run rather than when their time comes.
+  SceneDriver(const SceneSpec& s, const RunOptions& o, int k, const BatchWorld& w, long tick, double dt)
+      : scene(s), opt(o), paths{o.out_dir}, index(k), built(w.built[k]), material_offset(w.material_offset[k]),
+        sink_offset(w.sink_offset[k]) {
+    if (scene.percolation.enabled) perc.emplace(scene);
+    if (scene.screen.enabled) screen.emplace(scene, built);
+    for (std::size_t f = 0; f < scene.feeds.size(); ++f) feeders.emplace_back(scene, static_cast<int>(f));
+    // insertions happen at the first observer sample at or after their time
+    for (const auto& ins : scene.inserts)
+      insert_step.push_back(static_cast<long>(std::ceil(ins.time / dt / tick - 1e-9)) * tick);
+  }
+
+  // Later insertions are tried once now, into an empty domain, so that particles that cannot fit their
+  // region are reported before the run rather than when their time comes.
+  void check_insertions() const {
     for (std::size_t k = 0; k < scene.inserts.size(); ++k)
       if (insert_step[k] > 0) insertion_particles(scene, static_cast<int>(k), HostSnapshot{});
     for (const Feeder& f : feeders) f.check();
-    insert_due();
-    snapshot();
   }
-  if (opt.progress)
-    std::cerr << "sievelab run: scene '" << scene.name << "', dt = " << dt << " s (rule " << sim.dt_rule() << " s), "
-              << total << " steps, " << ExecSpace::name() << ", output in " << paths.dir << "\n";
 
-  Progress progress(total * dt, opt.progress, sim.time());
-  auto last_checkpoint = Clock::now();
-  const long steps_at_start = sim.steps();
-  while (sim.steps() < total) {
-    const long n = std::min(tick - sim.steps() % tick, total - sim.steps());
-    st.particle_steps += static_cast<double>(n) * sim.size();
-    sim.step(n);
-    if (sim.steps() % tick != 0 && sim.steps() != total) continue;
-    ++st.ticks;
-    const double t = sim.time();
-    if ((perc && perc->released()) || screen) {  // one host copy of the state for both observers
-      const HostSnapshot h = sim.snapshot();
-      if (perc && perc->released()) perc->on_sample(h, t);
-      if (screen) screen->on_sample(h, t);
+  // Queues the particles of the insertions and feeds due at `step` (world tags from `next_global` on),
+  // and tells the trackers (local tags) as a run of the scene alone would.
+  void insertions_due(long step, double t, int& next_global, std::vector<ParticleSpec>& pending, const Box& box,
+                      const MaterialTable& materials) {
+    auto queue = [&](std::vector<ParticleSpec> ps) {
+      const int first_local = tags.next_local();
+      for (auto& p : ps) {
+        p.material += material_offset;
+        p.scene_id = index;
+        tags.add(next_global++);
+      }
+      append_pending(view, ps, first_local, box, materials);
+      pending.insert(pending.end(), ps.begin(), ps.end());
+      std::vector<int> local(ps.size());
+      for (std::size_t i = 0; i < ps.size(); ++i) local[i] = first_local + static_cast<int>(i);
+      return local;
+    };
+    while (st.next_insert < static_cast<int>(scene.inserts.size()) && insert_step[st.next_insert] <= step) {
+      const InsertSpec& ins = scene.inserts[st.next_insert];
+      const std::vector<int> local = queue(insertion_particles(scene, st.next_insert, view));
+      if (perc && ins.class_name == scene.percolation.percolating_class) perc->on_release(view, local, t);
+      ++st.next_insert;
     }
-    const auto removed = sim.apply_sinks(built.sinks);
-    if (perc) perc->on_removed(removed, t);
-    if (screen) screen->on_removed(removed, t);
-    st.removed.insert(st.removed.end(), removed.begin(), removed.end());
-    insert_due();
-    st.series.push_back({t, sim.size(), sim.kinetic_energy(), static_cast<long>(st.removed.size()),
-                         perc ? perc->passed() : 0});
-    if (snap_ticks > 0 && st.ticks % snap_ticks == 0) snapshot();
-    progress.update(t, sim.steps() - steps_at_start);
-    const bool stop = stop_requested().load() ||
-                      (opt.stop_after_steps > 0 && sim.steps() >= opt.stop_after_steps && sim.steps() < total);
-    const bool due = scene.outputs.checkpoint_interval > 0 &&
-                     std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= scene.outputs.checkpoint_interval;
-    if (stop || due) {
-      checkpoint();
-      last_checkpoint = Clock::now();
-    }
-    if (stop) {
-      if (opt.progress)
-        std::cerr << "sievelab run: stopped at t = " << t << " s (step " << sim.steps() << "); checkpoint in "
-                  << paths.checkpoint() << "; continue with --resume\n";
-      RunOutcome out;
-      out.steps = sim.steps();
-      out.time = t;
-      return out;
+    for (Feeder& f : feeders) {
+      std::vector<ParticleSpec> ps = f.due(t, view);
+      if (ps.empty()) continue;
+      std::vector<int> cls(ps.size());
+      for (std::size_t i = 0; i < ps.size(); ++i) cls[i] = ps[i].class_id;
+      const std::vector<int> local = queue(std::move(ps));
+      if (screen) screen->on_fed(local, cls);
     }
   }
-  Kokkos::fence();
-  snapshot();
-  write_series(paths, st, perc ? &*perc : nullptr, screen ? &*screen : nullptr);
-  const double wall = st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
 
+  void on_sample(double t) {
+    if (perc && perc->released()) perc->on_sample(view, t);
+    if (screen) screen->on_sample(view, t);
+  }
+
+  // The world's removed particles of this scene, with local tags and sinks.
+  void on_removed(const std::vector<RemovedParticle>& world_removed, double t) {
+    std::vector<RemovedParticle> mine;
+    for (RemovedParticle r : world_removed) {
+      if (r.scene_id != index) continue;
+      r.tag = tags.local(r.tag);
+      r.scene_id = 0;
+      r.sink -= sink_offset;
+      mine.push_back(r);
+    }
+    if (perc) perc->on_removed(mine, t);
+    if (screen) screen->on_removed(mine, t);
+    st.removed.insert(st.removed.end(), mine.begin(), mine.end());
+  }
+
+  void snapshot(const Simulation& sim) {
+    if (!scene.outputs.snapshots) return;
+    if (!st.frames.empty() && st.frames.back().time == sim.time()) return;
+    st.frames.push_back(write_snapshot(paths, view, sim.box(), sim.steps(), sim.time(), scene.name));
+    write_xdmf_series(paths.xdmf(), st.frames);
+  }
+
+  void write_series_files() const { write_series(paths, st, perc ? &*perc : nullptr, screen ? &*screen : nullptr); }
+
+  nlohmann::json summary(const Simulation& sim, double wall, double world_particle_steps, int nscenes) const;
+};
+
+nlohmann::json SceneDriver::summary(const Simulation& sim, double wall, double world_particle_steps, int nscenes) const {
   nlohmann::json j;
   j["scene"] = scene.name;
   j["scene_file"] = opt.scene_source;
@@ -290,13 +256,18 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
   j["simulated_time_s"] = sim.time();
   j["wall_time_s"] = wall;
   j["particle_steps_per_s"] = wall > 0 ? st.particle_steps / wall : 0.0;
-  j["dt_s"] = dt;
+  j["dt_s"] = sim.dt();
   j["dt_rule_s"] = sim.dt_rule();
-  j["n_particles"] = sim.size();
-  j["n_inserted"] = sim.next_tag();
+  j["n_particles"] = view.size();
+  j["n_inserted"] = tags.next_local();
   j["n_removed"] = st.removed.size();
   j["neighbor_rebuilds"] = sim.rebuilds();
-  j["kinetic_energy_J"] = sim.kinetic_energy();
+  j["kinetic_energy_J"] = kinetic_energy(view);
+  if (nscenes > 1)
+    j["batch"] = {{"scenes", nscenes},
+                  {"index", index},
+                  {"particle_steps_per_s", wall > 0 ? world_particle_steps / wall : 0.0},
+                  {"note", "wall_time_s and neighbor_rebuilds are the batch's"}};
   for (const auto& c : scene.classes) j["classes"][c.name] = c.id;
   j["parameters"] = nlohmann::json::parse(scene.resolved_json);
   j["outputs"] = {{"snapshots", st.frames.size()}, {"xdmf", "snapshots.xmf"}, {"observers", "observers.csv"},
@@ -319,7 +290,7 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     j["outputs"]["screen_holdup"] = "screen_holdup.csv";
   }
   if (scene.segregation.enabled) {
-    const HostSnapshot h = sim.snapshot();
+    const HostSnapshot& h = view;
     const int cl = scene.class_index(scene.segregation.large_class), cs = scene.class_index(scene.segregation.small_class);
     std::vector<double> zl, zs;
     double z0 = 1e300;
@@ -334,34 +305,191 @@ RunOutcome run_checked(const SceneSpec& scene, const RunOptions& opt, const RunP
     j["mean_height_large_m"] = s.mean_height_large;
     j["mean_height_small_m"] = s.mean_height_small;
   }
-  write_file_atomic(paths.summary(), j.dump(2) + "\n");
-  fs::remove(paths.checkpoint());
-  RunOutcome out;
-  out.completed = true;
-  out.summary = j;
-  out.steps = sim.steps();
-  out.time = sim.time();
-  return out;
+  return j;
+}
+
+// Runs the scenes of `drivers` in one world. A world of one scene checkpoints (Ctrl-C, the checkpoint
+// interval) and resumes; a batch stops without a checkpoint and is run again.
+std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, const std::vector<RunOptions>& options,
+                                  const BatchWorld& world, bool progress_on) {
+  const auto t_start = Clock::now();
+  const bool alone = scenes.size() == 1;
+  const SceneSpec& first = *scenes.front();
+  Simulation sim(world.system, world.options);
+  const double dt = sim.dt();
+  const long total = static_cast<long>(std::ceil(first.duration / dt - 1e-9));
+  const long tick = std::max(1L, std::lround(first.outputs.observer_interval / dt));
+  std::vector<SceneDriver> drivers;
+  drivers.reserve(scenes.size());
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    drivers.emplace_back(*scenes[k], options[k], static_cast<int>(k), world, tick, dt);
+  const MaterialTable& materials = world.system.materials;
+  double world_particle_steps = 0;
+
+  // every scene's view from one host copy of the world
+  std::vector<const SceneTags*> all_tags;
+  for (const SceneDriver& d : drivers) all_tags.push_back(&d.tags);
+  auto refresh_views = [&]() {
+    if (alone) {
+      drivers.front().view = sim.snapshot();
+      return;
+    }
+    std::vector<HostSnapshot> views = split_by_scene(sim.snapshot(), all_tags);
+    for (std::size_t k = 0; k < drivers.size(); ++k) drivers[k].view = std::move(views[k]);
+  };
+  auto add_due = [&]() {
+    std::vector<ParticleSpec> pending;
+    int next_global = sim.next_tag();
+    for (SceneDriver& d : drivers) d.insertions_due(sim.steps(), sim.time(), next_global, pending, sim.box(), materials);
+    if (!pending.empty()) sim.add_particles(pending);  // one rebuild, of the scenes that got particles
+  };
+  SceneDriver& one = drivers.front();
+  auto checkpoint = [&]() {
+    ArchiveWriter w;
+    sim.save_state(w);
+    DriverState copy = one.st;
+    copy.wall_before = one.st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
+    w.put_string("driver", copy.to_json().dump());
+    w.put_string("scene", one.scene.resolved_json);
+    if (one.perc) w.put_string("percolation", one.perc->state().dump());
+    if (one.screen) w.put_string("screen", one.screen->state().dump());
+    nlohmann::json fs = nlohmann::json::array();
+    for (const Feeder& f : one.feeders) fs.push_back(f.state());
+    w.put_string("feeders", fs.dump());
+    write_file_atomic(one.paths.checkpoint(), w.bytes());
+    one.write_series_files();
+  };
+
+  if (alone && one.opt.resume) {
+    const ArchiveReader r = ArchiveReader::from_file(one.paths.checkpoint());
+    if (r.string("scene") != one.scene.resolved_json)
+      throw InputError(one.paths.checkpoint() + ": was written for a different scene (or different overrides) than " +
+                       one.opt.scene_source);
+    sim.load_state(r);
+    one.st.from_json(nlohmann::json::parse(r.string("driver")));
+    for (int k = 0; k < sim.next_tag(); ++k) one.tags.add(k);
+    if (one.perc) one.perc->restore(nlohmann::json::parse(r.string("percolation")));
+    if (one.screen) one.screen->restore(nlohmann::json::parse(r.string("screen")));
+    const nlohmann::json fs = nlohmann::json::parse(r.string("feeders"));
+    for (std::size_t k = 0; k < one.feeders.size(); ++k) one.feeders[k].restore(fs.at(k));
+    if (progress_on) std::cerr << "sievelab run: resuming at t = " << sim.time() << " s (step " << sim.steps() << ")\n";
+    refresh_views();
+  } else {
+    for (const SceneDriver& d : drivers) d.check_insertions();
+    refresh_views();
+    add_due();
+    for (SceneDriver& d : drivers) d.snapshot(sim);
+  }
+  if (progress_on) {
+    std::cerr << "sievelab run: " << (alone ? "scene '" + first.name + "'" : std::to_string(drivers.size()) + " scenes in one batch")
+              << ", dt = " << dt << " s (rule " << sim.dt_rule() << " s), " << total << " steps, " << ExecSpace::name()
+              << ", output in " << (alone ? one.paths.dir : "the scenes' directories") << "\n";
+  }
+
+  Progress progress(total * dt, progress_on, sim.time());
+  auto last_checkpoint = Clock::now();
+  const long steps_at_start = sim.steps();
+  while (sim.steps() < total) {
+    const long n = std::min(tick - sim.steps() % tick, total - sim.steps());
+    for (SceneDriver& d : drivers) d.st.particle_steps += static_cast<double>(n) * d.view.size();
+    world_particle_steps += static_cast<double>(n) * sim.size();
+    sim.step(n);
+    if (sim.steps() % tick != 0 && sim.steps() != total) continue;
+    const double t = sim.time();
+    refresh_views();
+    for (SceneDriver& d : drivers) {
+      ++d.st.ticks;
+      d.on_sample(t);
+    }
+    const auto removed = sim.apply_sinks(world.sinks);
+    if (!removed.empty()) refresh_views();
+    for (SceneDriver& d : drivers) d.on_removed(removed, t);
+    add_due();
+    for (SceneDriver& d : drivers) {
+      d.st.series.push_back({t, static_cast<int>(d.view.size()), kinetic_energy(d.view),
+                             static_cast<long>(d.st.removed.size()), d.perc ? d.perc->passed() : 0});
+      const long snap_ticks =
+          d.scene.outputs.snapshot_interval > 0
+              ? std::max(1L, std::lround(d.scene.outputs.snapshot_interval / (tick * dt)))
+              : 0;
+      if (snap_ticks > 0 && d.st.ticks % snap_ticks == 0) d.snapshot(sim);
+    }
+    progress.update(t, sim.steps() - steps_at_start);
+    const bool stop = stop_requested().load() ||
+                      (one.opt.stop_after_steps > 0 && sim.steps() >= one.opt.stop_after_steps && sim.steps() < total);
+    const bool due = alone && first.outputs.checkpoint_interval > 0 &&
+                     std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= first.outputs.checkpoint_interval;
+    if (alone && (stop || due)) {
+      checkpoint();
+      last_checkpoint = Clock::now();
+    }
+    if (stop) {
+      if (progress_on)
+        std::cerr << "sievelab run: stopped at t = " << t << " s (step " << sim.steps() << ")"
+                  << (alone ? "; checkpoint in " + one.paths.checkpoint() + "; continue with --resume\n"
+                            : "; a batch keeps no checkpoint: run it again\n");
+      std::vector<RunOutcome> out(drivers.size());
+      for (auto& o : out) o.steps = sim.steps(), o.time = t;
+      return out;
+    }
+  }
+  Kokkos::fence();
+  std::vector<RunOutcome> outcomes;
+  for (SceneDriver& d : drivers) {
+    d.snapshot(sim);
+    d.write_series_files();
+    const double wall = d.st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
+    RunOutcome out;
+    out.completed = true;
+    out.summary = d.summary(sim, wall, world_particle_steps, static_cast<int>(drivers.size()));
+    out.steps = sim.steps();
+    out.time = sim.time();
+    write_file_atomic(d.paths.summary(), out.summary.dump(2) + "\n");
+    fs::remove(d.paths.checkpoint());
+    outcomes.push_back(out);
+  }
+  return outcomes;
+}
+
+void write_error(const RunPaths& paths, const std::exception& e, const SceneSpec& scene, const RunOptions& opt,
+                 int nscenes) {
+  // a sweep over thousands of runs needs to know which failed and why
+  nlohmann::json j;
+  j["error"] = e.what();
+  j["kind"] = dynamic_cast<const InputError*>(&e) ? "input" : "simulation";
+  j["scene"] = scene.name;
+  j["scene_file"] = opt.scene_source;
+  if (nscenes > 1) j["batch_scenes"] = nscenes;  // the error may be another scene's of the batch
+  write_file_atomic(paths.error(), j.dump(2) + "\n");
 }
 
 }  // namespace
 
-RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) {
-  const RunPaths paths{opt.out_dir};
-  check_run_directory(paths, opt.resume);
-  fs::remove(paths.error());
+std::vector<RunOutcome> run_batch(const std::vector<const SceneSpec*>& scenes, const std::vector<RunOptions>& options) {
+  if (scenes.size() != options.size()) throw InputError("run_batch: one RunOptions per scene");
+  if (scenes.empty()) return {};
+  const bool alone = scenes.size() == 1;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    if (!alone && options[k].resume) throw InputError("a batch of scenes cannot be resumed; run it again");
+    for (std::size_t j = 0; j < k; ++j)
+      if (fs::weakly_canonical(options[j].out_dir) == fs::weakly_canonical(options[k].out_dir))
+        throw InputError("scenes " + std::to_string(j) + " and " + std::to_string(k) + " of the batch share the run directory " +
+                         options[k].out_dir);
+    check_run_directory(RunPaths{options[k].out_dir}, options[k].resume);
+    fs::remove(RunPaths{options[k].out_dir}.error());
+  }
   try {
-    return run_checked(scene, opt, paths);
+    const BatchWorld world = make_batch_world(scenes);
+    bool progress = false;
+    for (const auto& o : options) progress = progress || o.progress;
+    return run_world(scenes, options, world, progress);
   } catch (const std::exception& e) {
-    // a sweep over thousands of runs needs to know which failed and why
-    nlohmann::json j;
-    j["error"] = e.what();
-    j["kind"] = dynamic_cast<const InputError*>(&e) ? "input" : "simulation";
-    j["scene"] = scene.name;
-    j["scene_file"] = opt.scene_source;
-    write_file_atomic(paths.error(), j.dump(2) + "\n");
+    for (std::size_t k = 0; k < scenes.size(); ++k)
+      write_error(RunPaths{options[k].out_dir}, e, *scenes[k], options[k], static_cast<int>(scenes.size()));
     throw;
   }
 }
+
+RunOutcome run_scene(const SceneSpec& scene, const RunOptions& opt) { return run_batch({&scene}, {opt}).front(); }
 
 }  // namespace sievelab

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/scene/scene_spec.hpp"
 
@@ -30,5 +31,11 @@ struct RunOutcome {
 std::atomic<bool>& stop_requested();
 
 RunOutcome run_scene(const SceneSpec& scene, const RunOptions& options);
+
+// Runs several scenes batched in one world (core/run/batch_world.hpp says what they must share), each
+// into its own run directory, as each would run alone. A batch (more than one scene) cannot be resumed:
+// stopped, it leaves no checkpoint and no summary, and is run again. On an error every scene's directory
+// gets error.json.
+std::vector<RunOutcome> run_batch(const std::vector<const SceneSpec*>& scenes, const std::vector<RunOptions>& options);
 
 }  // namespace sievelab

@@ -6,6 +6,7 @@ add_executable(sievelab_run_tests
   test_run_directory.cpp
   test_percolation_threshold.cpp
   test_screen_run.cpp
+  test_batch_run.cpp
 )
 target_include_directories(sievelab_run_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(sievelab_run_tests PRIVATE ${SIEVELAB_TEST_GENERATED_INCLUDE})

@@ -1,0 +1,94 @@
+// Scenes batched in one run (core/run/batch_world.hpp, `sievelab batch`): each scene's run directory holds
+// what a run of the scene alone writes. On Serial bit for bit (the engine keeps scenes apart exactly:
+// tests/dem/test_batched_scenes.cpp); elsewhere the same particles and events with round-off in the
+// trajectories. Scenes that cannot share a world are refused with the reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/io/h5md.hpp"
+#include "core/run/scene_run.hpp"
+#include "tests/common/backend.hpp"
+#include "tests/run/run_test_util.hpp"
+
+using namespace sievelab;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunOptions quiet(const std::string& name) {
+  RunOptions o;
+  o.out_dir = test::scratch_dir(name);
+  o.progress = false;
+  return o;
+}
+
+}  // namespace
+
+TEST(BatchRun, EachSceneOfABatchWritesWhatItWritesAlone) {
+  // A: the small percolation scene; B and C: other seeds and other floor vibrations, in the same world
+  const SceneSpec a = test::small_percolation_scene({"walls.floor.vibration.amplitude=0.002"});
+  const SceneSpec b = test::small_percolation_scene({"scene.seed=11", "walls.floor.vibration.frequency=25"});
+  const SceneSpec c = test::small_percolation_scene({"scene.seed=12", "walls.floor.vibration.amplitude=0.004"});
+  const RunOptions alone_opt = quiet("batch-alone");
+  const RunOutcome alone = run_scene(a, alone_opt);
+  ASSERT_TRUE(alone.completed);
+
+  const std::vector<RunOptions> opts = {quiet("batch-b"), quiet("batch-a"), quiet("batch-c")};
+  const auto out = run_batch({&b, &a, &c}, opts);
+  ASSERT_EQ(out.size(), 3u);
+  for (const auto& o : out) ASSERT_TRUE(o.completed);
+  const nlohmann::json& sa = alone.summary;
+  const nlohmann::json& sb = out[1].summary;  // A in the batch
+  EXPECT_EQ(sb["batch"]["scenes"], 3);
+  EXPECT_EQ(sb["n_inserted"], sa["n_inserted"]);
+  EXPECT_EQ(sb["n0"], sa["n0"]);
+  EXPECT_EQ(sb["steps"], sa["steps"]);
+  EXPECT_GT(sa["n_removed"].get<int>(), 0);  // fines passed and were removed: sinks and tags took part
+  // the batch's other scenes are not A
+  EXPECT_NE(out[0].summary["kinetic_energy_J"], sa["kinetic_energy_J"]);
+  if (!test::is_serial()) return;  // beyond here: equality of floating-point results
+  for (const char* key : {"vp", "fraction_passed", "n_removed", "n_passed", "n_jammed", "er_cm2_per_s", "kinetic_energy_J"})
+    EXPECT_EQ(sb[key], sa[key]) << key;
+  for (const char* file : {"/observers.csv", "/removed.csv", "/percolation_passes.csv", "/percolation_dispersion.csv",
+                           "/snapshots.xmf"})
+    EXPECT_EQ(read_text(opts[1].out_dir + file), read_text(alone_opt.out_dir + file)) << file;
+  char last[64];
+  std::snprintf(last, sizeof last, "/snapshots/snap_%010ld.h5", alone.steps);
+  const ParticleFrame fa = read_h5md_frame(alone_opt.out_dir + last), fb = read_h5md_frame(opts[1].out_dir + last);
+  ASSERT_EQ(fa.size(), fb.size());
+  EXPECT_EQ(fa.id, fb.id);
+  EXPECT_EQ(fa.position, fb.position);
+  EXPECT_EQ(fa.velocity, fb.velocity);
+  EXPECT_EQ(fa.scene_id, fb.scene_id);
+}
+
+TEST(BatchRun, ScenesThatCannotShareAWorldAreRefused) {
+  const SceneSpec a = test::small_percolation_scene();
+  const SceneSpec wider = test::small_percolation_scene({"domain.hi=[0.07, 0.0585, 0.30]"});
+  const SceneSpec longer = test::small_percolation_scene({"scene.duration=0.4"});
+  try {
+    run_batch({&a, &wider}, {quiet("refuse-a"), quiet("refuse-b")});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("domain differs"), std::string::npos) << e.what();
+  }
+  try {
+    run_batch({&a, &longer}, {quiet("refuse-c"), quiet("refuse-d")});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("duration differs"), std::string::npos) << e.what();
+  }
+  const RunOptions same = quiet("refuse-same");
+  EXPECT_THROW(run_batch({&a, &a}, {same, same}), InputError);  // one run directory for two scenes
+  EXPECT_FALSE(std::filesystem::exists(same.out_dir + "/summary.json"));
+}
