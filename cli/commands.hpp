@@ -5,6 +5,7 @@ namespace CLI { class App; }
 
 namespace sievelab::cli {
 void add_run_command(CLI::App& app);          // run_command.cpp
+void add_batch_command(CLI::App& app);        // batch_command.cpp
 void add_info_command(CLI::App& app);         // info_command.cpp
 void add_superellipse_command(CLI::App& app);  // superellipse_command.cpp
 void add_learn_command(CLI::App& app);  // learn_command.cpp

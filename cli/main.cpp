@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", SIEVELAB_VERSION_STRING);
   sievelab::cli::add_run_command(app);
+  sievelab::cli::add_batch_command(app);
   sievelab::cli::add_info_command(app);
 #ifdef SIEVELAB_HAVE_ML
   sievelab::cli::add_learn_command(app);

@@ -1,0 +1,103 @@
+// `sievelab batch BASE.toml --cases FILE --out DIR [--set key=value ...]`: runs many variants of one scene
+// batched in one world (core/run/batch_world.hpp), so that small scenes together fill a GPU. FILE holds
+// one case per line, its overrides separated by spaces (dotted.key=value, as --set); blank lines and
+// lines starting with # are skipped. Case k (counting the cases from 0) runs into DIR/case_<k>, an
+// ordinary run directory. A batch stopped by Ctrl-C keeps no checkpoint; run it again.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "core/run/scene_run.hpp"
+#include "core/scene/scene_file.hpp"
+
+namespace sievelab::cli {
+
+namespace {
+
+struct BatchArgs {
+  std::string scene, cases, out;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+extern "C" void on_batch_interrupt(int) {
+  stop_requested().store(true);
+  std::signal(SIGINT, SIG_DFL);
+}
+
+std::vector<std::vector<std::string>> read_cases(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the case list");
+  std::vector<std::vector<std::string>> cases;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> c;
+    std::string w;
+    while (words >> w) c.push_back(w);
+    if (c.empty() || c.front()[0] == '#') continue;
+    for (const auto& o : c)
+      if (o.find('=') == std::string::npos)
+        throw InputError(path + ": case " + std::to_string(cases.size()) + ": '" + o + "' is not dotted.key=value");
+    cases.push_back(c);
+  }
+  if (cases.empty()) throw InputError(path + ": no cases");
+  return cases;
+}
+
+int batch(const BatchArgs& a) {
+  const auto cases = read_cases(a.cases);
+  std::vector<SceneSpec> scenes;
+  std::vector<RunOptions> options;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    std::vector<std::string> o = a.overrides;
+    o.insert(o.end(), cases[k].begin(), cases[k].end());
+    scenes.push_back(load_scene(a.scene, o));
+    char name[32];
+    std::snprintf(name, sizeof name, "/case_%04zu", k);
+    RunOptions r;
+    r.out_dir = a.out + name;
+    r.progress = !a.quiet && k == 0;
+    r.scene_source = a.scene;
+    options.push_back(r);
+  }
+  std::vector<const SceneSpec*> ptrs;
+  for (const auto& s : scenes) ptrs.push_back(&s);
+  Kokkos::ScopeGuard kokkos;
+  std::signal(SIGINT, on_batch_interrupt);
+  const auto out = run_batch(ptrs, options);
+  std::signal(SIGINT, SIG_DFL);
+  if (!out.front().completed) {
+    std::cerr << "sievelab batch: interrupted; a batch keeps no checkpoint: run it again\n";
+    return 130;
+  }
+  std::cerr << "sievelab batch: " << out.size() << " scenes done in " << out.front().summary["wall_time_s"].get<double>()
+            << " s; results in " << a.out << "/case_*/summary.json\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app) {
+  auto a = std::make_shared<BatchArgs>();
+  CLI::App* cmd = app.add_subcommand("batch", "Run many variants of a scene batched in one world (fills a GPU)");
+  cmd->add_option("scene", a->scene, "base scene file (TOML)")->required();
+  cmd->add_option("--cases", a->cases, "case list: one case per line, overrides dotted.key=value separated by spaces")
+      ->required();
+  cmd->add_option("--out", a->out, "directory of the cases' run directories (case_0000, case_0001, ...)")->required();
+  cmd->add_option("--set", a->overrides, "override for every case: dotted.key=value, repeatable");
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->callback([a]() {
+    const int rc = batch(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace sievelab::cli
