@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "core/analysis.hpp"
@@ -17,13 +19,22 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS\n");
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense]\n"
+                         "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
+                         "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
+                         "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n");
     return 2;
   }
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
+  const bool dense = argc > 3 && std::string(argv[3]) == "dense";
   sievelab::SettleParams sp;
   sp.n = n;
+  if (dense) {
+    sp.spacing = sp.diameter;
+    sp.jitter = 0;
+    sp.side = sp.spacing * std::max(3.0, std::round(std::cbrt(static_cast<double>(n))));
+  }
   const sievelab::SystemSpec spec = sievelab::settle_scene(sp);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -51,6 +62,8 @@ int main(int argc, char** argv) {
   j["backend"] = sievelab::ExecSpace::name();
   j["threads"] = sievelab::ExecSpace::concurrency();
   j["n"] = n;
+  j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
+  j["box_side_m"] = sp.side;
   j["steps"] = steps;
   j["dt_s"] = sim.dt();
   j["setup_time_s"] = std::chrono::duration<double>(t1 - t0).count();
