@@ -8,6 +8,13 @@
 
 namespace sievelab::sweep {
 
+// Open MPI, PMIx (Open MPI 4+, Slurm) and Hydra (MPICH) launchers set one of these in every rank.
+bool Ranks::launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
 bool Ranks::built_with_mpi() {
 #ifdef SIEVELAB_HAVE_MPI
   return true;
@@ -17,15 +24,6 @@ bool Ranks::built_with_mpi() {
 }
 
 #ifdef SIEVELAB_HAVE_MPI
-
-namespace {
-// Open MPI, PMIx (Open MPI 4+, Slurm) and Hydra (MPICH) launchers set one of these in every rank.
-bool launched_by_mpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
-    if (std::getenv(v)) return true;
-  return false;
-}
-}  // namespace
 
 Ranks::Ranks() {
   if (!launched_by_mpi()) return;

@@ -15,6 +15,8 @@ class Ranks {
   Ranks& operator=(const Ranks&) = delete;
 
   static bool built_with_mpi();
+  // Whether an MPI launcher (mpirun, srun, mpiexec) started this process: its environment says so.
+  static bool launched_by_mpi();
   bool mpi() const { return mpi_; }
   int rank() const { return rank_; }
   int size() const { return size_; }

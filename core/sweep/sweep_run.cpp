@@ -224,6 +224,10 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
 }  // namespace
 
 int run_sweep(const SweepOptions& o) {
+  if (!Ranks::built_with_mpi() && Ranks::launched_by_mpi() && !o.quiet)
+    std::cerr << "sievelab sweep: warning: started by an MPI launcher, but this sievelab was built without MPI "
+                 "(SIEVELAB_ENABLE_MPI): every process runs the whole sweep, one after another (the folder's lock "
+                 "keeps them apart)\n";
   const Ranks ranks;
   if (ranks.size() == 1) return sweep_body(o, ranks);
   try {
