@@ -9,6 +9,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <thread>
 
 #include "core/io/atomic_write.hpp"
@@ -200,6 +201,10 @@ RunTally run_jobs(const Manifest& m, const SweepDir& d, const std::vector<Job>& 
       // first signal: one SIGINT per child (its process group), which checkpoints; later ones: SIGKILL
       const int sig = signals_handled == 0 ? SIGINT : SIGKILL;
       for (const Running& r : running) ::kill(-r.pid, sig);
+      std::cerr << "sievelab sweep: "
+                << (sig == SIGINT ? "stopping: the running cases write their checkpoints (again: kill them now)"
+                                  : "killing the running cases")
+                << std::endl;
       signals_handled = signals.count();
       tally.stopped = true;
       for (const std::size_t j : queue) tally.not_started += static_cast<int>(jobs[j].cases.size());
