@@ -2,7 +2,8 @@
 // batched in one world (core/run/batch_world.hpp), so that small scenes together fill a GPU. FILE holds
 // one case per line, its overrides separated by spaces (dotted.key=value, as --set); blank lines and
 // lines starting with # are skipped. Case k (counting the cases from 0) runs into DIR/case_<k>, an
-// ordinary run directory. A batch stopped by Ctrl-C keeps no checkpoint; run it again.
+// ordinary run directory, or into the directory a token out=PATH on its line names (a sweep places its
+// cases so). A batch stopped by Ctrl-C keeps no checkpoint; run it again.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
@@ -58,12 +59,16 @@ int batch(const BatchArgs& a) {
   std::vector<RunOptions> options;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     std::vector<std::string> o = a.overrides;
-    o.insert(o.end(), cases[k].begin(), cases[k].end());
-    scenes.push_back(load_scene(a.scene, o));
     char name[32];
     std::snprintf(name, sizeof name, "/case_%04zu", k);
+    std::string dir = a.out + name;
+    for (const auto& token : cases[k]) {
+      if (token.rfind("out=", 0) == 0) dir = token.substr(4);
+      else o.push_back(token);
+    }
+    scenes.push_back(load_scene(a.scene, o));
     RunOptions r;
-    r.out_dir = a.out + name;
+    r.out_dir = dir;
     r.progress = !a.quiet && k == 0;
     r.scene_source = a.scene;
     options.push_back(r);
@@ -91,7 +96,8 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("scene", a->scene, "base scene file (TOML)")->required();
   cmd->add_option("--cases", a->cases, "case list: one case per line, overrides dotted.key=value separated by spaces")
       ->required();
-  cmd->add_option("--out", a->out, "directory of the cases' run directories (case_0000, case_0001, ...)")->required();
+  cmd->add_option("--out", a->out, "directory of the cases' run directories (case_0000, case_0001, ...; out=PATH on a case's line instead)")
+      ->required();
   cmd->add_option("--set", a->overrides, "override for every case: dotted.key=value, repeatable");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->callback([a]() {
