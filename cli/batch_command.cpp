@@ -1,6 +1,7 @@
 // `sievelab batch BASE.toml --cases FILE --out DIR [--set key=value ...]`: runs many variants of one scene
 // batched in one world (core/run/batch_world.hpp), so that small scenes together fill a GPU. FILE holds
-// one case per line, its overrides separated by spaces (dotted.key=value, as --set); blank lines and
+// one case per line, its overrides separated by spaces, or by tabs when a value holds spaces
+// (dotted.key=value, as --set); blank lines and
 // lines starting with # are skipped. Case k (counting the cases from 0) runs into DIR/case_<k>, an
 // ordinary run directory, or into the directory a token out=PATH on its line names (a sweep places its
 // cases so). A batch stopped by Ctrl-C keeps no checkpoint; run it again.
@@ -39,10 +40,16 @@ std::vector<std::vector<std::string>> read_cases(const std::string& path) {
   std::vector<std::vector<std::string>> cases;
   std::string line;
   while (std::getline(in, line)) {
-    std::istringstream words(line);
     std::vector<std::string> c;
     std::string w;
-    while (words >> w) c.push_back(w);
+    if (line.find('\t') != std::string::npos) {  // tab-separated: values may hold spaces
+      std::istringstream fields(line);
+      while (std::getline(fields, w, '\t'))
+        if (!w.empty()) c.push_back(w);
+    } else {
+      std::istringstream words(line);
+      while (words >> w) c.push_back(w);
+    }
     if (c.empty() || c.front()[0] == '#') continue;
     for (const auto& o : c)
       if (o.find('=') == std::string::npos)

@@ -38,6 +38,7 @@ int sweep_command(SweepArgs a) {
   if (a.options.sweep_file.empty())
     throw InputError("sievelab sweep: a sweep file is required (or --collect-only DIR); see docs/sweeps.md");
   if (a.options.jobs < 0) throw InputError("sievelab sweep: --jobs must be >= 1");
+  if (a.options.batch < 0) throw InputError("sievelab sweep: --batch must be >= 1");
   a.options.device = build_device();
   return sweep::run_sweep(a.options);
 }
@@ -52,6 +53,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", a->options.out, "sweep folder: the cases, the manifest and the results table");
   cmd->add_option("--jobs", a->options.jobs,
                   "child processes at a time (per MPI rank); default: the cores, or 1 on a GPU build");
+  cmd->add_option("--batch", a->options.batch,
+                  "cases per process, run batched in one world (sievelab batch); default: 256 on a GPU build, 1 otherwise");
   cmd->add_flag("--dry-run", a->options.dry_run, "print the cases and check that every case's scene loads; run nothing");
   cmd->add_flag("--retry-failed", a->options.retry_failed, "run the cases that failed in an earlier run again");
   cmd->add_option("--collect-only", a->collect_dir, "rebuild DIR/results.csv and results.h5 from its cases; run nothing");

@@ -14,6 +14,7 @@ add_library(sievelab_sweep STATIC
   ranks.cpp
   sweep_progress.cpp
   case_runner.cpp
+  batch_jobs.cpp
   results_table.cpp
   sweep_run.cpp
 )

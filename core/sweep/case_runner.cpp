@@ -81,7 +81,7 @@ std::string case_error(const CaseDir& cd, const ExitStatus& status) {
   return last.empty() ? status.str() : last;
 }
 
-void record_failure(const ManifestCase& c, const CaseDir& cd, const ExitStatus& status, int rank) {
+void record_failure(const ManifestCase& c, const CaseDir& cd, const ExitStatus& status, int rank, const std::string& log) {
   nlohmann::json j;
   j["id"] = c.id;
   j["index"] = c.index;
@@ -89,7 +89,7 @@ void record_failure(const ManifestCase& c, const CaseDir& cd, const ExitStatus& 
   j["exit_code"] = status.code;
   j["signal"] = status.signal;
   j["error"] = case_error(cd, status);
-  j["log_tail"] = tail_lines(cd.log(), 20);
+  j["log_tail"] = tail_lines(log, 20);  // the case's run.log, or its batch's log
   j["time"] = now_iso();
   j["host"] = host_name();
   j["rank"] = rank;
@@ -189,7 +189,7 @@ RunTally run_jobs(const Manifest& m, const SweepDir& d, const std::vector<Job>& 
         ++tally.interrupted;  // its checkpoint (if it got to write one) is resumed by the next run
         progress.interrupted();
       } else {
-        record_failure(mc, cd, status, o.rank);
+        record_failure(mc, cd, status, o.rank, jobs[r.job].command.log);
         ++tally.failed;
         progress.finished(false);
       }

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "core/sweep/batch_jobs.hpp"
 #include "core/sweep/case_runner.hpp"
 #include "core/sweep/cases.hpp"
 #include "core/sweep/manifest.hpp"
@@ -202,8 +203,8 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
     if (ranks.size() > 1) std::cerr << " per rank on " << ranks.size() << " ranks";
     std::cerr << "\n";
   }
-  std::vector<Job> jobs;
-  for (const JobCase& c : mine) jobs.push_back(single_case_job(m, d, c, ro));
+  const int batch = o.batch > 0 ? o.batch : (o.device == Device::gpu ? 256 : 1);
+  const std::vector<Job> jobs = make_jobs(m, d, mine, ro, batch);
   const bool one = ranks.size() == 1;  // several ranks: each reports its own share
   SweepProgress progress(one ? static_cast<int>(m.cases.size()) : static_cast<int>(mine.size()), one ? plan.done : 0,
                          one ? plan.failed : 0, label, !o.quiet);

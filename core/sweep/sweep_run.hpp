@@ -18,6 +18,7 @@ struct SweepOptions {
   std::string sweep_file;
   std::string out;
   int jobs = 0;  // 0: the default of the device
+  int batch = 0;  // cases per process (core/sweep/batch_jobs.hpp); 0: 256 on a GPU build, 1 otherwise
   bool dry_run = false;
   bool retry_failed = false;
   bool quiet = false;  // no progress lines (errors and the final line still print)

@@ -203,3 +203,42 @@ TEST(SweepFile, BaseSceneIsRelativeToTheSweepFile) {
   ASSERT_EQ(run_sievelab({"sweep", dir + "/sweeps/s.toml", "--dry-run"}, log), 0) << read_text(log);
   EXPECT_NE(read_text(log).find("base scene: " + dir + "/base.toml"), std::string::npos) << read_text(log);
 }
+
+// --batch: cases that can share a world run batched in one `sievelab batch` process (docs/batching.md),
+// cases that cannot (another fines size: another time step) in other jobs; the table is the same as
+// that of the cases run one by one, bit for bit on Serial (the backend column says which ran).
+TEST(SweepRun, BatchedCasesGiveTheTableOfCasesRunOneByOne) {
+  const std::string dir = scratch_dir("batched"), file = dir + "/sweep.toml";
+  const std::string body =
+      "[grid]\nwalls.floor.vibration.frequency = [10.0, 15.0, 20.0]\nclasses.fines.diameter = [0.00117, 0.0015]\n";
+  write_text(file, sweep_text(body));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", dir + "/one", "--batch", "1", "--quiet"}, dir + "/log1"), 0)
+      << read_text(dir + "/log1");
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", dir + "/batched", "--batch", "8", "--jobs", "1", "--quiet"}, dir + "/log2"), 0)
+      << read_text(dir + "/log2");
+  // two batches of three (one per fines size), no case run alone
+  int lists = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/batched/batches")) {
+    if (e.path().extension() != ".cases") continue;
+    ++lists;
+    std::istringstream in(read_text(e.path().string()));
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) ++n;
+    EXPECT_EQ(n, 3) << e.path();
+  }
+  EXPECT_EQ(lists, 2);
+  const Csv a = read_csv(dir + "/one/results.csv"), b = read_csv(dir + "/batched/results.csv");
+  ASSERT_EQ(a.rows.size(), 6u);
+  ASSERT_EQ(b.rows.size(), 6u);
+  for (std::size_t r = 0; r < 6; ++r) {
+    EXPECT_EQ(b.rows[r].at("status"), "done");
+    EXPECT_EQ(b.rows[r].at("batch.scenes"), "3");
+    for (const char* key : {"case_id", "param.walls.floor.vibration.frequency", "param.classes.fines.diameter", "steps",
+                            "n_inserted", "dt_s"})
+      EXPECT_EQ(a.rows[r].at(key), b.rows[r].at(key)) << key << " row " << r;
+    if (a.rows[r].at("backend") != "Serial") continue;  // elsewhere: round-off in the trajectories
+    for (const char* key : {"vp", "fraction_passed", "n_passed", "n_removed", "er_cm2_per_s", "kinetic_energy_J"})
+      EXPECT_EQ(a.rows[r].at(key), b.rows[r].at(key)) << key << " row " << r;
+  }
+}
