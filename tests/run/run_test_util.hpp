@@ -1,6 +1,8 @@
 #pragma once
 // A scratch directory per test and a small percolation scene (the default scene shrunk with overrides).
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,13 @@
 #include "core/scene/scene_file.hpp"
 
 namespace sievelab::test {
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 inline std::string scratch_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("sievelab-run-test-" + name);

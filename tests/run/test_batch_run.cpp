@@ -18,13 +18,6 @@ using namespace sievelab;
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 RunOptions quiet(const std::string& name) {
   RunOptions o;
   o.out_dir = test::scratch_dir(name);
@@ -61,7 +54,7 @@ TEST(BatchRun, EachSceneOfABatchWritesWhatItWritesAlone) {
     EXPECT_EQ(sb[key], sa[key]) << key;
   for (const char* file : {"/observers.csv", "/removed.csv", "/percolation_passes.csv", "/percolation_dispersion.csv",
                            "/snapshots.xmf"})
-    EXPECT_EQ(read_text(opts[1].out_dir + file), read_text(alone_opt.out_dir + file)) << file;
+    EXPECT_EQ(test::read_text(opts[1].out_dir + file), test::read_text(alone_opt.out_dir + file)) << file;
   char last[64];
   std::snprintf(last, sizeof last, "/snapshots/snap_%010ld.h5", alone.steps);
   const ParticleFrame fa = read_h5md_frame(alone_opt.out_dir + last), fb = read_h5md_frame(opts[1].out_dir + last);

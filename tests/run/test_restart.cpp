@@ -14,14 +14,6 @@
 
 using namespace sievelab;
 
-namespace {
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
 
 TEST(Restart, ResumedRunEqualsUninterruptedRun) {
   const SceneSpec scene = test::small_percolation_scene();
@@ -65,8 +57,8 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
       EXPECT_NEAR(fa.omega[i][c], fb.omega[i][c], tol * 1e6);
     }
   if (test::is_serial()) {
-    EXPECT_EQ(read_text(a.out_dir + "/observers.csv"), read_text(b.out_dir + "/observers.csv"));
-    EXPECT_EQ(read_text(a.out_dir + "/removed.csv"), read_text(b.out_dir + "/removed.csv"));
+    EXPECT_EQ(test::read_text(a.out_dir + "/observers.csv"), test::read_text(b.out_dir + "/observers.csv"));
+    EXPECT_EQ(test::read_text(a.out_dir + "/removed.csv"), test::read_text(b.out_dir + "/removed.csv"));
     EXPECT_EQ(whole.summary["vp"], second.summary["vp"]);
     EXPECT_EQ(whole.summary["n_passed"], second.summary["n_passed"]);
     EXPECT_EQ(whole.summary["er_cm2_per_s"], second.summary["er_cm2_per_s"]);

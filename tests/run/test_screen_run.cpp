@@ -63,13 +63,6 @@ Flows read_flows(const std::string& path) {
   return out;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Checks the segment identities on every row; returns the number of rows with particles.
 int check_flow_identities(const Flows& flows) {
   int busy = 0, bad = 0;
@@ -188,7 +181,7 @@ TEST(ScreenRun, ResumedScreenRunEqualsUninterruptedRun) {
   ASSERT_TRUE(second.completed);
   EXPECT_EQ(whole.summary["mass_balance"], second.summary["mass_balance"]);
   if (test::is_serial()) {
-    EXPECT_EQ(read_text(a.out_dir + "/screen_flows.csv"), read_text(b.out_dir + "/screen_flows.csv"));
+    EXPECT_EQ(test::read_text(a.out_dir + "/screen_flows.csv"), test::read_text(b.out_dir + "/screen_flows.csv"));
     EXPECT_EQ(whole.summary["segments"], second.summary["segments"]);
   }
 }
