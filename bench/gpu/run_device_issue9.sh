@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What the issue-9 device calls run (from the repository root on the GPU machine, with build-cuda/cli,
 # build-cuda/tests, build-cuda/bench and build-cuda/libs carried there; scripts/device/pack.sh --backend cuda):
-#   bench/gpu/run_device_issue9.sh tests    the CUDA test suites (DEM, run)
+#   bench/gpu/run_device_issue9.sh tests    the CUDA test suites (DEM, run; RUN_TESTS_FILTER=gtest filter)
 #   bench/gpu/run_device_issue9.sh settle   the dense settle scene at N = 10k .. 8M and the copy bandwidth
 #   bench/gpu/run_device_issue9.sh batch "1 8 64" [t1 t2]   batched percolation cases per hour
 # Results go to $OUT (or ./device-out).
@@ -14,7 +14,8 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > 
 case "${1:?tests|settle|batch}" in
   tests)
     build-cuda/tests/sievelab_dem_tests > "$OUT/dem_tests.txt" 2>&1; echo "dem rc $?" >> "$OUT/rc.txt"
-    build-cuda/tests/run/sievelab_run_tests > "$OUT/run_tests.txt" 2>&1; echo "run rc $?" >> "$OUT/rc.txt" ;;
+    build-cuda/tests/run/sievelab_run_tests --gtest_filter="${RUN_TESTS_FILTER:-*}" > "$OUT/run_tests.txt" 2>&1
+    echo "run rc $?" >> "$OUT/rc.txt" ;;
   settle)
     build-cuda/bench/bench_copy_bandwidth 4096 > "$OUT/copy.json" 2>&1
     for spec in "10000 4000" "100000 2000" "1000000 600" "4000000 300" "8000000 200"; do
