@@ -619,10 +619,15 @@ void Simulation::report_nonfinite() const {
 }
 
 std::vector<int> Simulation::rows_by_tag() const {
+  // tags are distinct and below next_tag_: a bucket per tag instead of a sort (a batch of a million
+  // particles is copied to the host at every observer sample)
   const std::vector<int> tags = permutation_tags();
-  std::vector<int> rows(tags.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<int>(i);
-  std::sort(rows.begin(), rows.end(), [&](int a, int b) { return tags[a] < tags[b]; });
+  std::vector<int> row_of_tag(static_cast<std::size_t>(next_tag_), -1);
+  for (std::size_t i = 0; i < tags.size(); ++i) row_of_tag[static_cast<std::size_t>(tags[i])] = static_cast<int>(i);
+  std::vector<int> rows;
+  rows.reserve(tags.size());
+  for (const int r : row_of_tag)
+    if (r >= 0) rows.push_back(r);
   return rows;
 }
 
