@@ -23,7 +23,9 @@ case "${1:?tests|settle|batch}" in
       build-cuda/bench/bench_settle "$1" "$2" dense >> "$OUT/settle_dense.jsonl" 2>> "$OUT/settle_err.txt"
     done ;;
   batch)
-    bench/batch/bench_percolation_batch.sh build-cuda/cli/sievelab "${2:-1 8 64}" "${3:-0.7}" "${4:-0.9}" "$PWD/batch-out" \
-      2> "$OUT/batch_err.txt"
-    tar czf "$OUT/batch_${2// /_}.tgz" batch-out ;;
+    for M in ${2:-1 8 64}; do  # one archive per batch size, so that a call cut short keeps what it finished
+      bench/batch/bench_percolation_batch.sh build-cuda/cli/sievelab "$M" "${3:-0.7}" "${4:-0.9}" "$PWD/batch-out" \
+        2>> "$OUT/batch_err.txt"
+      tar czf "$OUT/batch_M$M.tgz" batch-out
+    done ;;
 esac
