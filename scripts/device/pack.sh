@@ -19,7 +19,7 @@ case "$BACKEND" in
     BDIR=build-dev
     cmake -S . -B "$BDIR" -DKokkos_ROOT="$ROOT/.deps/kokkos-serial" -DSIEVELAB_NATIVE=OFF -DSIEVELAB_ENABLE_ML=OFF \
       -DSIEVELAB_ENABLE_SUPERELLIPSE=OFF -DSIEVELAB_ENABLE_OSMESA=OFF -DSIEVELAB_ENABLE_OPENVDB=OFF \
-      -DSIEVELAB_BUILD_TESTS=OFF -DSIEVELAB_BUILD_BENCH=OFF >/dev/null
+      -DSIEVELAB_ENABLE_MPI=OFF -DSIEVELAB_BUILD_TESTS=OFF -DSIEVELAB_BUILD_BENCH=OFF >/dev/null
     cmake --build "$BDIR" --target sievelab -j "$(nproc)"
     EXES=("$BDIR/cli/sievelab") ;;
   cuda)
