@@ -84,14 +84,6 @@ void copy_rows(const ParticleState& d, const ParticleState& t, int first_row, in
       });
 }
 
-// any(s) = 1 for each scene s of a row flagged non-zero.
-void flag_scenes(const IntView& flagged, const IntView& scene, int np, const IntView& any) {
-  Kokkos::parallel_for(
-      "sievelab::scenes_of_rows", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        if (flagged(i) != 0) any(scene(i)) = 1;
-      });
-}
-
 int max_scene(const IntView& scene, int np) {
   int top = 0;
   Kokkos::parallel_reduce(
@@ -387,15 +379,10 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
     r.v = h.v[k];
     out.push_back(r);
   }
-  rebuild_scenes(hit, nhit, scenes_of_rows(hit));
+  std::vector<int> rebuild(nscenes_, 0);  // the scenes that lost particles
+  for (const RemovedParticle& r : out) rebuild[r.scene_id] = 1;
+  rebuild_scenes(hit, nhit, rebuild);
   return out;
-}
-
-std::vector<int> Simulation::scenes_of_rows(const IntView& flagged) const {
-  const IntView any("scene_flag", nscenes_);
-  flag_scenes(flagged, s_.scene_id, np_, any);
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), any);
-  return std::vector<int>(h.data(), h.data() + nscenes_);
 }
 
 void Simulation::update_scenes() {

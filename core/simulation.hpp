@@ -129,7 +129,6 @@ class Simulation {
   // Rebuilds the scenes s with rebuild[s] != 0 (dropping the rows flagged in `drop`, all of such scenes).
   void rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild);
   void update_scenes();  // nscenes_, the per-scene wall lists and flags, after particles or walls changed
-  std::vector<int> scenes_of_rows(const IntView& rows_flagged) const;  // flag per scene of any flagged row
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
