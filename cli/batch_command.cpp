@@ -73,7 +73,11 @@ int batch(const BatchArgs& a) {
       if (token.rfind("out=", 0) == 0) dir = token.substr(4);
       else o.push_back(token);
     }
-    scenes.push_back(load_scene(a.scene, o));
+    try {
+      scenes.push_back(load_scene(a.scene, o));
+    } catch (const InputError& e) {  // say which line of the case list
+      throw InputError(a.cases + ": case " + std::to_string(k) + ": " + e.what());
+    }
     RunOptions r;
     r.out_dir = dir;
     r.progress = !a.quiet && k == 0;
