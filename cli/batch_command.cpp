@@ -27,6 +27,7 @@ struct BatchArgs {
   std::string scene, cases, out;
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool profile = false;
 };
 
 extern "C" void on_batch_interrupt(int) {
@@ -81,6 +82,7 @@ int batch(const BatchArgs& a) {
     RunOptions r;
     r.out_dir = dir;
     r.progress = !a.quiet && k == 0;
+    r.profile = a.profile;
     r.scene_source = a.scene;
     options.push_back(r);
   }
@@ -111,6 +113,7 @@ void add_batch_command(CLI::App& app) {
       ->required();
   cmd->add_option("--set", a->overrides, "override for every case: dotted.key=value, repeatable");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->add_flag("--profile", a->profile, "time each phase of the batch (fences the device between phases)");
   cmd->callback([a]() {
     const int rc = batch(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -25,6 +25,7 @@ struct RunArgs {
   bool quiet = false;
   std::vector<std::string> overrides;
   long stop_after = 0;
+  bool profile = false;
 };
 
 std::string default_run_dir(const std::string& name) {
@@ -56,6 +57,7 @@ int run(const RunArgs& a) {
   opt.progress = !a.quiet;
   opt.scene_source = source;
   opt.stop_after_steps = a.stop_after;
+  opt.profile = a.profile;
 
   Kokkos::ScopeGuard kokkos;
   std::signal(SIGINT, on_interrupt);
@@ -83,6 +85,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", a->overrides, "override a scene value: dotted.key=value (TOML value), repeatable");
   cmd->add_option("--stop-after-steps", a->stop_after, "stop with a checkpoint after this many steps (as Ctrl-C)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->add_flag("--profile", a->profile, "time each phase (fences the device between phases); a table at the end, \"profile_s\" in summary.json");
   cmd->callback([a]() {
     const int rc = run(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -4,6 +4,7 @@
 #   bench/gpu/run_device_issue9.sh tests    the CUDA test suites (DEM, run; RUN_TESTS_FILTER=gtest filter)
 #   bench/gpu/run_device_issue9.sh settle   the dense settle scene at N = 10k .. 8M and the copy bandwidth
 #   bench/gpu/run_device_issue9.sh batch "1 8 64" [t1 t2]   batched percolation cases per hour
+#   bench/gpu/run_device_issue9.sh profile "1 8 64" [duration]  time by phase of short batched percolation runs
 # Results go to $OUT (or ./device-out).
 set -uo pipefail
 OUT=${OUT:-$PWD/device-out}
@@ -27,5 +28,15 @@ case "${1:?tests|settle|batch}" in
       bench/batch/bench_percolation_batch.sh build-cuda/cli/sievelab "$M" "${3:-0.7}" "${4:-0.9}" "$PWD/batch-out" \
         2>> "$OUT/batch_err.txt"
       tar czf "$OUT/batch_M$M.tgz" batch-out
+    done ;;
+  profile)
+    dur=${3:-0.05}
+    for M in ${2:-1 8 64}; do
+      seq 1 "$M" | sed 's/^/scene.seed=/' > "$OUT/cases_$M.txt"
+      build-cuda/cli/sievelab batch scenarios/percolation/vibrated_base.toml --cases "$OUT/cases_$M.txt" \
+        --out "$PWD/profile-out/M$M" --set scene.duration="$dur" --set insert.fines.time="$(awk "BEGIN{print 0.8*$dur}")" \
+        --profile > "$OUT/profile_M$M.txt" 2>&1
+      echo "M $M rc $?" >> "$OUT/rc.txt"
+      grep -h '"neighbor_rebuilds"\|"particle_steps_per_s"' "$PWD/profile-out/M$M/case_0000/summary.json" >> "$OUT/profile_M$M.txt"
     done ;;
 esac

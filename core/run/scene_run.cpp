@@ -263,6 +263,7 @@ nlohmann::json SceneDriver::summary(const Simulation& sim, double wall, double w
   j["n_removed"] = st.removed.size();
   j["neighbor_rebuilds"] = sim.rebuilds();
   j["kinetic_energy_J"] = kinetic_energy(view);
+  if (sim.profile().on()) j["profile_s"] = sim.profile().to_json();  // the batch's, when batched
   if (nscenes > 1)
     j["batch"] = {{"scenes", nscenes},
                   {"index", index},
@@ -386,6 +387,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
               << ", output in " << (alone ? one.paths.dir : "the scenes' directories") << "\n";
   }
 
+  if (one.opt.profile) sim.profile().enable();
   Progress progress(total * dt, progress_on, sim.time());
   auto last_checkpoint = Clock::now();
   const long steps_at_start = sim.steps();
@@ -434,6 +436,8 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     }
   }
   Kokkos::fence();
+  sim.profile().mark(StepProfile::Host);
+  if (sim.profile().on() && progress_on) std::cerr << "sievelab run: time by phase\n" << sim.profile().table();
   std::vector<RunOutcome> outcomes;
   for (SceneDriver& d : drivers) {
     d.snapshot(sim);

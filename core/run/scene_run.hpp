@@ -18,6 +18,7 @@ struct RunOptions {
   bool progress = true;
   std::string scene_source;  // the scene file, or "built-in:<name>" (recorded in summary.json)
   long stop_after_steps = 0;  // > 0: stop like Ctrl-C once this many steps are done (tests of restarts)
+  bool profile = false;       // time each phase (core/step_profile.hpp): summary.json "profile", a table at the end
 };
 
 struct RunOutcome {

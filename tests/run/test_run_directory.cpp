@@ -66,6 +66,31 @@ TEST(RunDirectory, SummaryKeysAndFiles) {
   EXPECT_EQ(f0.time, 0.0);
 }
 
+TEST(RunDirectory, ProfileAccountsForTheTimeLoop) {
+  // --profile charges the time loop to phases; the phases add up to at most the run's wall time (the scene
+  // build before the loop is not in them) and to most of it, and every kernel phase a run has is non-zero.
+  const SceneSpec scene = test::small_percolation_scene({"scene.duration=0.15", "output.snapshot_interval=0"});
+  RunOptions o;
+  o.out_dir = test::scratch_dir("profile");
+  o.progress = false;
+  o.profile = true;
+  const RunOutcome r = run_scene(scene, o);
+  ASSERT_TRUE(r.completed);
+  ASSERT_TRUE(r.summary.contains("profile_s"));
+  const auto& p = r.summary["profile_s"];
+  double sum = 0;
+  for (auto it = p.begin(); it != p.end(); ++it) sum += it.value().get<double>();
+  const double wall = r.summary["wall_time_s"];
+  EXPECT_LE(sum, wall * 1.001 + 1e-3);
+  EXPECT_GE(sum, 0.5 * wall);
+  for (const char* k : {"kick_drift", "pair_forces", "wall_forces", "kick", "rebuild_list"})
+    EXPECT_GT(p[k].get<double>(), 0.0) << k;
+  RunOptions plain = o;
+  plain.out_dir = test::scratch_dir("profile-off");
+  plain.profile = false;
+  EXPECT_FALSE(run_scene(scene, plain).summary.contains("profile_s"));
+}
+
 TEST(RunDirectory, RefusesToOverwriteOrResumeWrongly) {
   const SceneSpec scene = test::small_percolation_scene({"scene.duration=0.13"});
   RunOptions o;
