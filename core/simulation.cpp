@@ -20,30 +20,29 @@ constexpr double kPi = 3.14159265358979323846;
 std::string num(double v) { return format_number(v, 6); }
 
 // Launches `kernel` over [0, np) with the tag chosen from three run-time flags (LAMMPS-style dispatch).
+// The largest overlap ratio goes into `out`, a scalar in device memory, so that the launch does not wait
+// for the kernel (the step reads it back with its one host synchronisation).
 template <class Kernel, template <bool, bool> class Tag>
-double reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b) {
-  double r = 0.0;
+void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, const DeviceScalar& out) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
     // Dynamic schedule: rows are sorted by cell, so the dense bed sits at one end of the index range and a
     // static split would give one thread most of the contacts (ignored on GPUs).
     Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Dynamic>>(0, np), k,
-                            Kokkos::Max<double>(r));
+                            Kokkos::Max<double, MemSpace>(out));
   };
   if (a && b) run(Tag<true, true>{});
   else if (a) run(Tag<true, false>{});
   else if (b) run(Tag<false, true>{});
   else run(Tag<false, false>{});
-  return r;
 }
 
 template <class Kernel>
-double reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m) {
-  double out = 0.0;
+void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const DeviceScalar& out) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
     Kokkos::parallel_reduce("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k,
-                            Kokkos::Max<double>(out));
+                            Kokkos::Max<double, MemSpace>(out));
   };
   if (m) {
     if (f && r) run(TagWall<true, true, true>{});
@@ -56,7 +55,6 @@ double reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m) {
     else if (r) run(TagWall<false, true, false>{});
     else run(TagWall<false, false, false>{});
   }
-  return out;
 }
 
 // Copies rows [0, n) of `t` into rows [first_row, first_row + n) of `d`, zeroing their forces and wall
@@ -180,8 +178,11 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   upload(spec_);
   update_scenes();
   spec_.particles.clear();  // the state lives in the Views from here on
+  flags_ = View<StepFlags>("step_flags");
+  flags_host_ = Kokkos::create_mirror_view(flags_);
   rebuild_neighbors();
   compute_forces(dt_);
+  check_forces();
 }
 
 void Simulation::upload(const SystemSpec& spec) {
@@ -265,7 +266,7 @@ void Simulation::set_particle_rows(const std::vector<ParticleSpec>& particles, i
     hr(i) = p.radius;
     hm(i) = m;
     him(i) = 1.0 / m;
-    hii(i) = 1.0 / (0.4 * m * p.radius * p.radius);  // solid sphere I = 2/5 m R²
+    hii(i) = 1.0 / sphere_inertia(m, p.radius);
     hmat(i) = p.material;
     hc(i) = p.class_id;
     hs(i) = p.scene_id;
@@ -416,6 +417,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   // 2. sort by (scene, cell) of the build positions (dropped rows last, then cut off); 3. build the half
   // list from the build positions; 4. carry the history over. A scene not rebuilt keeps its build
   // positions, so its cells, its rows' order (the sort is stable) and its list come out as they were.
+  profile_.mark(StepProfile::Host);  // the caller's time (a step has marked its kick-drift already)
   {
     const IntView rb("scene_rebuild", nscenes_);
     auto hrb = Kokkos::create_mirror_view(rb);
@@ -425,7 +427,9 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   }
   const double cutoff = 2.0 * r_max_ + skin_;
   const CellGrid grid = make_cell_grid(box_, s_.x_build, np_, cutoff, nscenes_);
+  profile_.mark(StepProfile::RebuildGrid);
   CellSort sorted = sort_by_cell(grid, s_.x_build, s_.scene_id, np_, drop);
+  profile_.mark(StepProfile::RebuildSort);
   np_ -= ndrop;
   const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
@@ -447,6 +451,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   s_.torque = permuted(s_.torque, perm);
   force_scatter_ = ScatterVec(s_.force);
   torque_scatter_ = ScatterVec(s_.torque);
+  profile_.mark(StepProfile::RebuildPermute);
 
   View<const SortIndex*> start = sorted.cell_start;
   View<const int*> count = sorted.cell_count;
@@ -459,6 +464,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
     if (need <= fresh.capacity) break;
     fresh.capacity = need + need / 4 + 1;
   }
+  profile_.mark(StepProfile::RebuildList);
   fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), np_, fresh.capacity);
   if (friction_) {
     remap_history(list_, perm_c, fresh, np_);
@@ -468,12 +474,14 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   list_ = fresh;
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
+  profile_.mark(StepProfile::RebuildHistory);
 }
 
 void Simulation::evaluate_forces() {
   Kokkos::deep_copy(s_.force, 0.0);
   Kokkos::deep_copy(s_.torque, 0.0);
   compute_forces(0.0);
+  check_forces();
 }
 
 void Simulation::reset_history() {
@@ -505,9 +513,10 @@ void Simulation::compute_forces(double history_dt) {
   pk.torque = torque_scatter_;
   pk.box = box_;
   pk.dt = history_dt;
-  double max_ratio = reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_);
+  reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_, flag_scalar(0));
   Kokkos::Experimental::contribute(s_.force, force_scatter_);
   Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
+  profile_.mark(StepProfile::PairForces);
   if (nwalls_ > 0) {
     WallForceKernel wk;
     wk.x = s_.x;
@@ -528,9 +537,28 @@ void Simulation::compute_forces(double history_dt) {
     wk.coeffs = coeffs_;
     wk.dt = history_dt;
     if (moving_) compute_wall_motion(walls_, motion_, nwalls_, time_);
-    max_ratio = std::max(max_ratio, reduce_max_walls(wk, np_, friction_, rolling_, moving_));
+    reduce_max_walls(wk, np_, friction_, rolling_, moving_, flag_scalar(1));
+    profile_.mark(StepProfile::WallForces);
   }
-  if (max_ratio > opt_.max_overlap_ratio) check_overlap(max_ratio);
+  forces_step_ = steps_;
+  forces_unchecked_ = true;
+}
+
+DeviceScalar Simulation::flag_scalar(int k) const {
+  return DeviceScalar(reinterpret_cast<double*>(reinterpret_cast<char*>(flags_.data()) + offsetof(StepFlags, ratio)) + k);
+}
+
+void Simulation::check_ratios() {
+  // flags_host_ holds what the last force evaluation found (pair, wall; a run without walls leaves 0)
+  forces_unchecked_ = false;
+  const double r = std::max(flags_host_().ratio[0], flags_host_().ratio[1]);
+  if (r > opt_.max_overlap_ratio) check_overlap(r, forces_step_);
+}
+
+void Simulation::check_forces() {
+  if (!forces_unchecked_) return;
+  Kokkos::deep_copy(flags_host_, flags_);
+  check_ratios();
 }
 
 void Simulation::step(long n) {
@@ -540,12 +568,20 @@ void Simulation::step(long n) {
   ip.lock_rotation = opt_.lock_rotation ? 1 : 0;
   const double half_skin2 = 0.25 * skin_ * skin_;
   ip.half_skin2 = half_skin2;
+  profile_.mark(StepProfile::Host);  // what the caller did since the last step
   for (long k = 0; k < n; ++k) {
     KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia,
                        s_.w_inv_norm, s_.scene_id, moved_, ip};
-    StepMonitor mon;
-    Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
+    // The one host synchronisation of a step: this kick-drift's monitor, and the overlap ratios the last
+    // step's force kernels left (checked here, one kick-drift late, so that no launch waits on them).
+    const View<StepMonitor> mon_dev(reinterpret_cast<StepMonitor*>(reinterpret_cast<char*>(flags_.data()) +
+                                                                   offsetof(StepFlags, mon)));
+    Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon_dev);
+    Kokkos::deep_copy(flags_host_, flags_);
+    if (forces_unchecked_) check_ratios();
+    const StepMonitor mon = flags_host_().mon;
     if (mon.nonfinite > 0) report_nonfinite();
+    profile_.mark(StepProfile::KickDrift);
     time_ += dt_;
     ++steps_;
     if (mon.max_disp2 > half_skin2) {  // the scenes that moved (flags set by the kick-drift kernel)
@@ -555,14 +591,17 @@ void Simulation::step(long n) {
     compute_forces(dt_);
     KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};
     Kokkos::parallel_for("sievelab::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
+    profile_.mark(StepProfile::Kick);
   }
+  check_forces();  // the last step's overlaps
 }
 
-void Simulation::check_overlap(double max_ratio) const {
-  // Slow path, only when the monitor tripped: find the pair on the host and name it.
+void Simulation::check_overlap(double max_ratio, long step) const {
+  // Slow path, only when the monitor tripped: find the pair on the host and name it (the state may be one
+  // kick-drift past the forces that tripped it, so the worst pair and the worst wall contact are compared).
   const HostSnapshot h = snapshot();
   std::ostringstream msg;
-  msg << "step " << steps_ << " (t = " << time_ << " s): overlap of " << 100.0 * max_ratio
+  msg << "step " << step << " (t = " << step * dt_ << " s): overlap of " << 100.0 * max_ratio
       << " % of a diameter exceeds the limit of " << 100.0 * opt_.max_overlap_ratio << " %";
   double best = 0;
   int bi = -1, bj = -1;
@@ -573,18 +612,19 @@ void Simulation::check_overlap(double max_ratio) const {
       const double ratio = delta / (2.0 * std::min(h.radius[i], h.radius[j]));
       if (ratio > best) best = ratio, bi = i, bj = j;
     }
-  if (bi >= 0 && best >= 0.99 * max_ratio) {
+  double best_wall = 0;
+  int wi = -1, wk = -1;
+  for (int i = 0; i < np_; ++i)
+    for (int k = 0; k < nwalls_; ++k) {
+      Vec3 n;
+      if (!spec_.walls[k].acts_on(h.scene_id[i], h.class_id[i])) continue;
+      const double delta = spec_.walls[k].max_overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
+      if (delta / (2.0 * h.radius[i]) > best_wall) best_wall = delta / (2.0 * h.radius[i]), wi = i, wk = k;
+    }
+  if (bi >= 0 && best >= best_wall)
     msg << " between particles " << h.tag[bi] << " and " << h.tag[bj];
-  } else {
-    for (int i = 0; i < np_; ++i)
-      for (int k = 0; k < nwalls_; ++k) {
-        Vec3 n;
-        if (!spec_.walls[k].acts_on(h.scene_id[i], h.class_id[i])) continue;
-        const double delta = spec_.walls[k].max_overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
-        if (delta / (2.0 * h.radius[i]) > best) best = delta / (2.0 * h.radius[i]), bi = i, bj = k;
-      }
-    msg << " between particle " << (bi >= 0 ? h.tag[bi] : -1) << " and wall " << bj;
-  }
+  else
+    msg << " between particle " << (wi >= 0 ? h.tag[wi] : -1) << " and wall " << wk;
   msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
   throw SimulationError(msg.str());
 }
@@ -661,7 +701,7 @@ double Simulation::kinetic_energy() const {
       "sievelab::kinetic_energy", Kokkos::RangePolicy<ExecSpace>(0, np_),
       KOKKOS_LAMBDA(int i, double& sum) {
         const Vec3 vi = load(v, i), wi = load(w, i);
-        sum += 0.5 * m(i) * dot(vi, vi) + 0.5 * dot(wi, wi) / ii(i);
+        sum += sphere_kinetic_energy(m(i), 1.0 / ii(i), vi, wi);
       },
       e);
   return e;

@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/step_profile.hpp"
 #include "core/system.hpp"
+#include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/neighbor_list.hpp"
 #include "kokkos_kernels/pair_forces.hpp"
 
@@ -113,6 +115,9 @@ class Simulation {
   const ParticleState& state() const { return s_; }
   const NeighborList& neighbors() const { return list_; }
   std::size_t bytes_per_particle() const;
+  // Phase timings (off unless enabled; see core/step_profile.hpp).
+  StepProfile& profile() { return profile_; }
+  const StepProfile& profile() const { return profile_; }
 
   HostSnapshot snapshot() const;
   double kinetic_energy() const;   // translational + rotational
@@ -132,7 +137,10 @@ class Simulation {
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
-  void check_overlap(double max_ratio) const;
+  void check_overlap(double max_ratio, long step) const;
+  void check_ratios();  // the overlap limit, against the ratios in flags_host_
+  void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
+  DeviceScalar flag_scalar(int k) const;  // flags_.ratio[k] as a device scalar (a reduction's result)
   void report_nonfinite() const;
 
   SystemSpec spec_;
@@ -155,6 +163,11 @@ class Simulation {
   SceneWalls scene_walls_;
   IntView moved_;  // per scene: some particle moved more than skin/2 this step
   ScatterVec force_scatter_, torque_scatter_;
+  StepProfile profile_;
+  View<StepFlags> flags_;
+  View<StepFlags>::HostMirror flags_host_;
+  long forces_step_ = 0;          // the step whose forces the ratios in flags_ are from
+  bool forces_unchecked_ = false;  // those ratios are not checked yet
 };
 
 }  // namespace sievelab

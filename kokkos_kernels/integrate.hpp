@@ -20,6 +20,12 @@ struct StepMonitor {
   }
 };
 
+// What the kernels of a step report to the host, in one struct read back with one copy per step.
+struct StepFlags {
+  StepMonitor mon;  // kick-drift: largest displacement since the build, non-finite rows
+  double ratio[2];  // force kernels: largest overlap / smaller diameter, pair and wall
+};
+
 struct IntegrateParams {
   double dt = 0;
   double half_skin2 = 0;  // (skin/2)²: a particle that moved farther marks its scene for a rebuild

@@ -15,6 +15,8 @@ using VecView = View<double* [3]>;   // x, v, ω, F, T (structure of arrays per 
 using ScalarView = View<double*>;
 using IntView = View<int*>;
 using HistoryView = View<double** [3]>;  // tangential displacement per (particle, slot)
+// One double in device memory, e.g. where a reduction leaves its result without the host waiting for it.
+using DeviceScalar = Kokkos::View<double, MemSpace>;
 
 struct Vec3 {
   double x, y, z;
@@ -28,6 +30,12 @@ KOKKOS_INLINE_FUNCTION Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 KOKKOS_INLINE_FUNCTION double norm(Vec3 a) { return Kokkos::Experimental::sqrt(dot(a, a)); }
+
+// A solid sphere: moment of inertia I = 2/5 m R², kinetic energy ½ m v² + ½ I ω².
+KOKKOS_INLINE_FUNCTION double sphere_inertia(double m, double r) { return 0.4 * m * r * r; }
+KOKKOS_INLINE_FUNCTION double sphere_kinetic_energy(double m, double inertia, Vec3 v, Vec3 w) {
+  return 0.5 * m * dot(v, v) + 0.5 * inertia * dot(w, w);
+}
 
 template <class V>
 KOKKOS_INLINE_FUNCTION Vec3 load(const V& v, int i) {

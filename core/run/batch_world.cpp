@@ -126,10 +126,8 @@ void append_pending(HostSnapshot& view, const std::vector<ParticleSpec>& ps, int
 double kinetic_energy(const HostSnapshot& h) {
   double e = 0;
   for (std::size_t i = 0; i < h.size(); ++i) {
-    const auto& v = h.v[i];
-    const auto& w = h.w[i];
-    const double inertia = 0.4 * h.mass[i] * h.radius[i] * h.radius[i];
-    e += 0.5 * h.mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * inertia * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const Vec3 v{h.v[i][0], h.v[i][1], h.v[i][2]}, w{h.w[i][0], h.w[i][1], h.w[i][2]};
+    e += sphere_kinetic_energy(h.mass[i], sphere_inertia(h.mass[i], h.radius[i]), v, w);
   }
   return e;
 }
