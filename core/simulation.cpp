@@ -322,7 +322,9 @@ int Simulation::add_particles(const std::vector<ParticleSpec>& particles) {
   Kokkos::resize(list_.hist, np_, list_.capacity);
   set_particle_rows(particles, old, first_tag);
   next_tag_ += n;
-  update_scenes();
+  int top = nscenes_ - 1;  // scenes only grow here: no reduction over the rows already present
+  for (const auto& p : particles) top = std::max(top, p.scene_id);
+  update_scenes(top);
   std::vector<int> rebuild(nscenes_, 0);
   for (const auto& p : particles) rebuild[p.scene_id] = 1;
   rebuild_scenes(IntView(), 0, rebuild);
@@ -386,8 +388,8 @@ std::vector<RemovedParticle> Simulation::apply_sinks(const std::vector<Sink>& si
   return out;
 }
 
-void Simulation::update_scenes() {
-  int top = max_scene(s_.scene_id, np_);
+void Simulation::update_scenes(int top) {
+  if (top < 0) top = max_scene(s_.scene_id, np_);  // else the caller knows the largest scene id
   for (const auto& w : spec_.walls) top = std::max(top, w.scene_id);
   const bool grew = top + 1 != nscenes_ || moved_.extent(0) == 0;
   nscenes_ = top + 1;

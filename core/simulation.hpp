@@ -133,7 +133,9 @@ class Simulation {
   void upload(const SystemSpec& spec);
   // Rebuilds the scenes s with rebuild[s] != 0 (dropping the rows flagged in `drop`, all of such scenes).
   void rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild);
-  void update_scenes();  // nscenes_, the per-scene wall lists and flags, after particles or walls changed
+  // nscenes_, the per-scene wall lists and flags, after particles or walls changed; `top` is the largest
+  // scene id of any particle when the caller knows it (−1: a reduction over every row finds it).
+  void update_scenes(int top = -1);
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
