@@ -693,6 +693,24 @@ HostSnapshot Simulation::snapshot() const {
   return h;
 }
 
+Simulation::ListStats Simulation::list_stats() const {
+  ListStats st;
+  st.capacity = list_.capacity;
+  auto nnum = list_.nnum;
+  long sum = 0;
+  int mx = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::list_stats", Kokkos::RangePolicy<ExecSpace>(0, np_),
+      KOKKOS_LAMBDA(int i, long& s, int& m) {
+        s += nnum(i);
+        if (nnum(i) > m) m = nnum(i);
+      },
+      sum, Kokkos::Max<int>(mx));
+  st.max_partners = mx;
+  st.mean_partners = np_ > 0 ? static_cast<double>(sum) / np_ : 0.0;
+  return st;
+}
+
 double Simulation::kinetic_energy() const {
   auto v = s_.v;
   auto w = s_.w;

@@ -119,6 +119,13 @@ class Simulation {
   StepProfile& profile() { return profile_; }
   const StepProfile& profile() const { return profile_; }
 
+  // The neighbour list's width (slots per particle) and its mean and largest partner counts.
+  struct ListStats {
+    int capacity = 0, max_partners = 0;
+    double mean_partners = 0;
+  };
+  ListStats list_stats() const;
+
   HostSnapshot snapshot() const;
   double kinetic_energy() const;   // translational + rotational
   double elastic_energy() const;   // Hertz energy of all particle–particle and particle–wall contacts

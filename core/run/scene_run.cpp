@@ -263,7 +263,11 @@ nlohmann::json SceneDriver::summary(const Simulation& sim, double wall, double w
   j["n_removed"] = st.removed.size();
   j["neighbor_rebuilds"] = sim.rebuilds();
   j["kinetic_energy_J"] = kinetic_energy(view);
-  if (sim.profile().on()) j["profile_s"] = sim.profile().to_json();  // the batch's, when batched
+  if (sim.profile().on()) {  // the batch's, when batched
+    j["profile_s"] = sim.profile().to_json();
+    const Simulation::ListStats ls = sim.list_stats();
+    j["neighbor_list"] = {{"capacity", ls.capacity}, {"max_partners", ls.max_partners}, {"mean_partners", ls.mean_partners}};
+  }
   if (nscenes > 1)
     j["batch"] = {{"scenes", nscenes},
                   {"index", index},
