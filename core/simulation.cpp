@@ -143,6 +143,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   if (dt_ > dt_rule_ && opt_.warn)
     std::cerr << "sievelab: warning: dt = " << dt_ << " s is above the rule dt_rule = " << dt_rule_ << " s\n";
   r_max_ = opt_.r_max;
+  keep_spares_ = opt_.keep_spare_buffers < 0 ? kKeepSpareRowsByDefault : opt_.keep_spare_buffers > 0;
   for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
   skin_ = opt_.skin > 0 ? opt_.skin : 0.2 * r_max_;
   if (!(opt_.skin >= 0)) throw InputError("skin = " + num(opt_.skin) + " must be >= 0");
@@ -220,8 +221,7 @@ void Simulation::upload(const SystemSpec& spec) {
   list_.neigh = View<int**>("neigh", np_, list_.capacity);
   list_.nnum = IntView("nnum", np_);
   list_.hist = HistoryView("pair_hist", np_, list_.capacity);
-  force_scatter_ = ScatterVec(s_.force);
-  torque_scatter_ = ScatterVec(s_.torque);
+  bind_scatter();
 }
 
 // Writes particles into rows [first_row, first_row + n) of the state (allocated), tags from first_tag.
@@ -414,7 +414,7 @@ void Simulation::update_scenes(int top) {
 
 void Simulation::rebuild_neighbors() { rebuild_scenes(IntView(), 0, std::vector<int>(nscenes_, 1)); }
 
-void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild) {
+void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild, bool forces_zero) {
   // 1. for the scenes rebuilt: wrap periodic coordinates, take the positions as the build positions;
   // 2. sort by (scene, cell) of the build positions (dropped rows last, then cut off); 3. build the half
   // list from the build positions; 4. carry the history over. A scene not rebuilt keeps its build
@@ -435,45 +435,59 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   np_ -= ndrop;
   const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
-  s_.x = permuted(s_.x, perm);
-  s_.x_build = permuted(s_.x_build, perm);
-  s_.v = permuted(s_.v, perm);
-  s_.w = permuted(s_.w, perm);
-  s_.radius = permuted(s_.radius, perm);
-  s_.mass = permuted(s_.mass, perm);
-  s_.inv_mass = permuted(s_.inv_mass, perm);
-  s_.inv_inertia = permuted(s_.inv_inertia, perm);
-  s_.w_inv_norm = permuted(s_.w_inv_norm, perm);
-  s_.material = permuted(s_.material, perm);
-  s_.class_id = permuted(s_.class_id, perm);
-  s_.scene_id = permuted(s_.scene_id, perm);
-  s_.tag = permuted(s_.tag, perm);
-  s_.wall_hist = permuted(s_.wall_hist, perm);
-  s_.force = permuted(s_.force, perm);  // the next half kick uses them when the rebuild was called by hand
-  s_.torque = permuted(s_.torque, perm);
-  force_scatter_ = ScatterVec(s_.force);
-  torque_scatter_ = ScatterVec(s_.torque);
+  ParticleState& o = spare_;  // the rows before the sort end up here, for the next rebuild to reuse
+  permute_rows(s_.x, o.x, perm, keep_spares_);
+  permute_rows(s_.x_build, o.x_build, perm, keep_spares_);
+  permute_rows(s_.v, o.v, perm, keep_spares_);
+  permute_rows(s_.w, o.w, perm, keep_spares_);
+  permute_rows(s_.radius, o.radius, perm, keep_spares_);
+  permute_rows(s_.mass, o.mass, perm, keep_spares_);
+  permute_rows(s_.inv_mass, o.inv_mass, perm, keep_spares_);
+  permute_rows(s_.inv_inertia, o.inv_inertia, perm, keep_spares_);
+  permute_rows(s_.w_inv_norm, o.w_inv_norm, perm, keep_spares_);
+  permute_rows(s_.material, o.material, perm, keep_spares_);
+  permute_rows(s_.class_id, o.class_id, perm, keep_spares_);
+  permute_rows(s_.scene_id, o.scene_id, perm, keep_spares_);
+  permute_rows(s_.tag, o.tag, perm, keep_spares_);
+  permute_rows(s_.wall_hist, o.wall_hist, perm, keep_spares_);
+  if (s_.force.extent(0) != static_cast<std::size_t>(np_)) {  // particles removed: new force arrays
+    s_.force = permuted(s_.force, perm);
+    s_.torque = permuted(s_.torque, perm);
+  } else if (!forces_zero) {
+    // The next half kick uses them (a rebuild between steps). Sorted into a copy and copied back, so the
+    // arrays the scatter views were made for stay the ones the kernels use (this path is rare).
+    Kokkos::deep_copy(s_.force, permuted(s_.force, perm));
+    Kokkos::deep_copy(s_.torque, permuted(s_.torque, perm));
+  }  // else zero (a step's kick-drift cleared them): nothing to sort
+  bind_scatter();
   profile_.mark(StepProfile::RebuildPermute);
 
   View<const SortIndex*> start = sorted.cell_start;
   View<const int*> count = sorted.cell_count;
-  NeighborList fresh;
-  fresh.capacity = list_.capacity;
+  NeighborList& fresh = spare_list_;  // the list before this one, reused where its shape fits
+  fresh.capacity = std::max(fresh.capacity, list_.capacity);
   for (;;) {
-    fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), np_, fresh.capacity);
-    fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), np_);
+    if (fresh.neigh.extent(0) != static_cast<std::size_t>(np_) || fresh.neigh.extent(1) != static_cast<std::size_t>(fresh.capacity)) {
+      fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), np_, fresh.capacity);
+      fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), np_);
+      fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), np_, fresh.capacity);
+    }
     const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
     if (need <= fresh.capacity) break;
     fresh.capacity = need + need / 4 + 1;
   }
   profile_.mark(StepProfile::RebuildList);
-  fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), np_, fresh.capacity);
   if (friction_) {
     remap_history(list_, perm_c, fresh, np_);
   } else {
     Kokkos::deep_copy(fresh.hist, 0.0);
   }
-  list_ = fresh;
+  std::swap(list_, fresh);
+  if (!keep_spares_) {
+    const int cap = fresh.capacity;
+    fresh = NeighborList{};
+    fresh.capacity = cap;
+  }
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
   profile_.mark(StepProfile::RebuildHistory);
@@ -546,6 +560,16 @@ void Simulation::compute_forces(double history_dt) {
   forces_unchecked_ = true;
 }
 
+void Simulation::bind_scatter() {
+  // The scatter views add into the force arrays they were made for: remade when those were reallocated
+  // (particles added or removed, a checkpoint loaded), kept otherwise (remaking one allocates per thread).
+  if (scatter_bound_to_ == s_.force.data() && scatter_rows_ == s_.force.extent(0)) return;
+  force_scatter_ = ScatterVec(s_.force);
+  torque_scatter_ = ScatterVec(s_.torque);
+  scatter_bound_to_ = s_.force.data();
+  scatter_rows_ = s_.force.extent(0);
+}
+
 DeviceScalar Simulation::flag_scalar(int k) const {
   return DeviceScalar(reinterpret_cast<double*>(reinterpret_cast<char*>(flags_.data()) + offsetof(StepFlags, ratio)) + k);
 }
@@ -588,7 +612,7 @@ void Simulation::step(long n) {
     ++steps_;
     if (mon.max_disp2 > half_skin2) {  // the scenes that moved (flags set by the kick-drift kernel)
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), moved_);
-      rebuild_scenes(IntView(), 0, std::vector<int>(h.data(), h.data() + nscenes_));
+      rebuild_scenes(IntView(), 0, std::vector<int>(h.data(), h.data() + nscenes_), true);
     }
     compute_forces(dt_);
     KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};

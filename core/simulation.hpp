@@ -26,6 +26,9 @@ struct SimOptions {
   // (sets the cut-off and the default skin) and the time-step rule of the particles to come.
   double r_max = 0;
   double dt_rule = 0;
+  // Keep the buffers a neighbour rebuild sorts into for the next one (1), free them (0), or the backend's
+  // choice (−1: kept on GPUs, where allocating synchronises the device; freed on the host).
+  int keep_spare_buffers = -1;
 };
 
 // A region that removes the particles entering it: coordinate `axis` below `below` or above `above`, for
@@ -139,7 +142,8 @@ class Simulation {
  private:
   void upload(const SystemSpec& spec);
   // Rebuilds the scenes s with rebuild[s] != 0 (dropping the rows flagged in `drop`, all of such scenes).
-  void rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild);
+  // forces_zero: a step's kick-drift has just cleared the forces, so they need no sorting.
+  void rebuild_scenes(const IntView& drop, int ndrop, const std::vector<int>& rebuild, bool forces_zero = false);
   // nscenes_, the per-scene wall lists and flags, after particles or walls changed; `top` is the largest
   // scene id of any particle when the caller knows it (−1: a reduction over every row finds it).
   void update_scenes(int top = -1);
@@ -149,7 +153,8 @@ class Simulation {
   void check_overlap(double max_ratio, long step) const;
   void check_ratios();  // the overlap limit, against the ratios in flags_host_
   void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
-  DeviceScalar flag_scalar(int k) const;  // flags_.ratio[k] as a device scalar (a reduction's result)
+  DeviceScalar flag_scalar(int k) const;
+  void bind_scatter();  // (re)makes the scatter views when the force arrays changed  // flags_.ratio[k] as a device scalar (a reduction's result)
   void report_nonfinite() const;
 
   SystemSpec spec_;
@@ -163,15 +168,20 @@ class Simulation {
   long steps_ = 0, rebuilds_ = 0;
   int next_tag_ = 0;
   bool friction_ = false, rolling_ = false, moving_ = false;
+  bool keep_spares_ = false;
   double r_max_ = 0;
   ParticleState s_;
+  ParticleState spare_;     // the rows before the last sort: the next rebuild sorts into them
   NeighborList list_;
+  NeighborList spare_list_;  // the list before the last rebuild: the next rebuild builds into it
   View<PairCoeffs**> coeffs_;
   View<Wall*> walls_;
   View<WallMotion*> motion_;
   SceneWalls scene_walls_;
   IntView moved_;  // per scene: some particle moved more than skin/2 this step
   ScatterVec force_scatter_, torque_scatter_;
+  const double* scatter_bound_to_ = nullptr;  // s_.force.data() and rows the scatter views were made for
+  std::size_t scatter_rows_ = 0;
   StepProfile profile_;
   View<StepFlags> flags_;
   View<StepFlags>::HostMirror flags_host_;

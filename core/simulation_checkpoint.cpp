@@ -142,8 +142,7 @@ void Simulation::load_state(const ArchiveReader& r) {
   get_view(r, "sim.pair_hist", list_.hist);
   if (static_cast<int>(s_.x.extent(0)) != np_ || static_cast<int>(list_.neigh.extent(1)) != list_.capacity)
     throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
-  force_scatter_ = ScatterVec(s_.force);
-  torque_scatter_ = ScatterVec(s_.torque);
+  bind_scatter();
   update_scenes();
 }
 

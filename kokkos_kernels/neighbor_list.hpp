@@ -145,18 +145,39 @@ KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 3> copy_row(const V& out, con
     for (size_t d = 0; d < in.extent(2); ++d) out(i, c, d) = in(src, c, d);
 }
 
-// Gathers rows of a per-particle view into the sorted order: out(i) = in(perm(i)), perm.extent(0) rows (a
-// permutation, or its leading part when particles are removed).
+// Gathers rows of a per-particle view into the sorted order, into `spare`: spare(i) = v(perm(i)) for the
+// perm.extent(0) rows (a permutation, or its leading part when particles are removed); then swaps them, so
+// that v holds the sorted rows and spare the old ones, the next rebuild's target. spare is allocated only
+// when its shape differs (particles added or removed): a rebuild allocates nothing on a GPU otherwise.
+// On a GPU allocations are slow (cudaMalloc/cudaFree synchronise the device) and memory is plentiful, so
+// by default the spare is kept; on the host it is freed at once (keep = false), so memory per particle
+// stays that of one copy.
+constexpr bool kKeepSpareRowsByDefault = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+
 template <class V, class P>
-V permuted(const V& in, const P& perm) {
+void permute_rows(V& v, V& spare, const P& perm, bool keep = kKeepSpareRowsByDefault) {
   const int np = static_cast<int>(perm.extent(0));
-  auto layout = in.layout();
-  layout.dimension[0] = static_cast<std::size_t>(np);
-  V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, in.label()), layout);
+  bool fits = spare.extent(0) == static_cast<std::size_t>(np);
+  for (unsigned r = 1; r < V::rank; ++r) fits = fits && spare.extent(r) == v.extent(r);
+  if (!fits) {
+    auto layout = v.layout();
+    layout.dimension[0] = static_cast<std::size_t>(np);
+    spare = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), layout);
+  }
+  const V in = v, out = spare;
   Kokkos::parallel_for(
       "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np),
       KOKKOS_LAMBDA(int i) { copy_row(out, in, i, static_cast<int>(perm(i))); });
-  return out;
+  std::swap(v, spare);
+  if (!keep) spare = V();
+}
+
+// The sorted rows in a new view (what permute_rows does, without keeping a spare).
+template <class V, class P>
+V permuted(const V& in, const P& perm) {
+  V v = in, spare;
+  permute_rows(v, spare, perm, false);
+  return v;
 }
 
 // Fills the half list for particles already sorted by cell. Returns the largest partner count, so that

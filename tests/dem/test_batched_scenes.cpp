@@ -64,7 +64,7 @@ SceneARun alone(long steps) {
 
 // The world: B (scene 0), A (scene 1), C (scene 2), overlapping in space; B and C shaken harder; at
 // steps / 2, C gets spheres, then A gets its own, and a sink takes C's new spheres one step later.
-SceneARun batched(long steps) {
+SceneARun batched(long steps, int keep_spare_buffers = -1) {
   SystemSpec world = one_scene(1e-4, 0, 0);  // box and materials; particles and walls replaced below
   world.particles.clear();
   world.walls.clear();
@@ -79,7 +79,9 @@ SceneARun batched(long steps) {
       world.add_wall(w);
     }
   }
-  Simulation sim(world);
+  SimOptions opt;
+  opt.keep_spare_buffers = keep_spare_buffers;
+  Simulation sim(world, opt);
   EXPECT_EQ(sim.scenes(), 3);
   sim.step(steps / 2);
   sim.add_particles(late_spheres(2, 0.001));
@@ -152,4 +154,19 @@ TEST(BatchedScenes, WithinRoundOff) {
   std::printf("[ batch ] %ld steps: worst position difference %.3e m (%s)\n", steps, worst,
               same ? "bit for bit" : "round-off");
   EXPECT_LT(worst, 1e-9);
+}
+
+// The buffers a rebuild sorts into are kept for the next rebuild on GPUs and freed on the host; either way
+// the run is the same, bit for bit on Serial, through rebuilds, additions and a sink (both paths are
+// exercised here, whatever the backend's default).
+TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
+  if (!test::is_serial()) GTEST_SKIP() << "bit for bit only on Serial (fixed summation order)";
+  const long steps = 6000;
+  const SceneARun freed = batched(steps, 0), kept = batched(steps, 1);
+  ASSERT_EQ(kept.scene_a.x.size(), freed.scene_a.x.size());
+  EXPECT_EQ(kept.rebuilds, freed.rebuilds);
+  EXPECT_GT(kept.rebuilds, 5);
+  bool same = false;
+  const double worst = worst_difference(freed, kept, same);
+  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
 }
