@@ -4,6 +4,7 @@ add_library(sievelab_core STATIC
   system.cpp
   simulation.cpp
   simulation_checkpoint.cpp
+  simulation_partial_rebuild.cpp
   analysis.cpp
   scenes/settle.cpp
   run/scene_build.cpp

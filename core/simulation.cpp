@@ -420,6 +420,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   // list from the build positions; 4. carry the history over. A scene not rebuilt keeps its build
   // positions, so its cells, its rows' order (the sort is stable) and its list come out as they were.
   profile_.mark(StepProfile::Host);  // the caller's time (a step has marked its kick-drift already)
+  if (forces_zero && ndrop == 0 && rebuild_partial(rebuild)) return;
   {
     const IntView rb("scene_rebuild", nscenes_);
     auto hrb = Kokkos::create_mirror_view(rb);
@@ -433,6 +434,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   CellSort sorted = sort_by_cell(grid, s_.x_build, s_.scene_id, np_, drop);
   profile_.mark(StepProfile::RebuildSort);
   np_ -= ndrop;
+  record_scene_rows(grid, sorted.cell_start);
   const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
   ParticleState& o = spare_;  // the rows before the sort end up here, for the next rebuild to reuse

@@ -114,6 +114,7 @@ class Simulation {
   // Scenes in the world: 1 + the largest scene_id of any particle or wall (kernels keep scenes apart).
   int scenes() const { return nscenes_; }
   long rebuilds() const { return rebuilds_; }
+  long partial_rebuilds() const { return partial_rebuilds_; }  // of them, those of some scenes' rows only
   const Box& box() const { return box_; }
   const ParticleState& state() const { return s_; }
   const NeighborList& neighbors() const { return list_; }
@@ -147,6 +148,10 @@ class Simulation {
   // nscenes_, the per-scene wall lists and flags, after particles or walls changed; `top` is the largest
   // scene id of any particle when the caller knows it (−1: a reduction over every row finds it).
   void update_scenes(int top = -1);
+  // Rebuilds the flagged scenes within their own row ranges (core/simulation_partial_rebuild.cpp); false
+  // (nothing changed that matters) where it cannot: the full rebuild then runs.
+  bool rebuild_partial(const std::vector<int>& rebuild);
+  void record_scene_rows(const CellGrid& grid, const View<const SortIndex*>& cell_start);
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
@@ -165,7 +170,7 @@ class Simulation {
   int wall_slots_ = 0;  // columns of wall_hist: the shared walls' slots, then the most of any one scene
   int nscenes_ = 1;
   double dt_ = 0, dt_rule_ = 0, skin_ = 0, time_ = 0;
-  long steps_ = 0, rebuilds_ = 0;
+  long steps_ = 0, rebuilds_ = 0, partial_rebuilds_ = 0;
   int next_tag_ = 0;
   bool friction_ = false, rolling_ = false, moving_ = false;
   bool keep_spares_ = false;
@@ -174,6 +179,8 @@ class Simulation {
   ParticleState spare_;     // the rows before the last sort: the next rebuild sorts into them
   NeighborList list_;
   NeighborList spare_list_;  // the list before the last rebuild: the next rebuild builds into it
+  NeighborList sub_list_;    // a partial rebuild's lists, built aside
+  std::vector<int> scene_row0_;  // first row of each scene, then np (empty: scenes' rows not contiguous)
   View<PairCoeffs**> coeffs_;
   View<Wall*> walls_;
   View<WallMotion*> motion_;

@@ -143,6 +143,7 @@ void Simulation::load_state(const ArchiveReader& r) {
   if (static_cast<int>(s_.x.extent(0)) != np_ || static_cast<int>(list_.neigh.extent(1)) != list_.capacity)
     throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
   bind_scatter();
+  scene_row0_.clear();  // rows as saved; the next rebuild is a full one
   update_scenes();
 }
 

@@ -57,7 +57,10 @@ struct CellGrid {
 
 // Chooses the grid: periodic axes span the box; other axes span the lattice cells of the particles'
 // bounding box (of x, the positions the list is built from).
-inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double cutoff, int nscenes = 1) {
+// With `rows`, the grid of rows(0 .. np−1) only (a partial rebuild, kokkos_kernels/partial_rebuild.hpp).
+inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double cutoff, int nscenes = 1,
+                               const IntView& rows = IntView()) {
+  const bool mapped = rows.extent(0) > 0;
   CellGrid g;
   for (int a = 0; a < 3; ++a) {
     g.periodic[a] = box.periodic[a];
@@ -74,8 +77,8 @@ inline CellGrid make_cell_grid(const Box& box, const VecView& x, int np, double 
     Kokkos::MinMaxScalar<double> mm;
     Kokkos::parallel_reduce(
         "sievelab::bbox", Kokkos::RangePolicy<ExecSpace>(0, np),
-        KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& r) {
-          const double c = x(i, a);
+        KOKKOS_LAMBDA(int k, Kokkos::MinMaxScalar<double>& r) {
+          const double c = x(mapped ? rows(k) : k, a);
           if (c < r.min_val) r.min_val = c;
           if (c > r.max_val) r.max_val = c;
         },
@@ -112,17 +115,20 @@ struct CellSort {
 // Rows flagged in `drop` (non-zero; an empty view drops none) go to one extra bin after the last cell, so
 // the first np − dropped rows of the permutation are the kept particles in cell order. The sort is stable
 // on Serial (rows of a cell keep their order), which the bit-for-bit batching relies on.
+// With `rows`, entry k is row rows(k) (a partial rebuild): x is read there, `scene` and `drop` at k.
 inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, const IntView& scene, int np,
-                             const IntView& drop = IntView()) {
+                             const IntView& drop = IntView(), const IntView& rows = IntView()) {
   using KeyView = View<int*>;
   KeyView keys(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sievelab::cell_key"), np);
   const bool any_drop = drop.extent(0) > 0;
+  const bool mapped = rows.extent(0) > 0;
   const int dropped_bin = g.total();
   Kokkos::parallel_for(
-      "sievelab::cell_key", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        keys(i) = any_drop && drop(i) != 0
+      "sievelab::cell_key", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int k) {
+        const int i = mapped ? rows(k) : k;
+        keys(k) = any_drop && drop(k) != 0
                       ? dropped_bin
-                      : g.scene_base(scene(i)) + g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
+                      : g.scene_base(scene(k)) + g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
       });
   Kokkos::BinSort<KeyView, Kokkos::BinOp1D<KeyView>> sorter(
       keys, Kokkos::BinOp1D<KeyView>(g.total() + 1, 0, g.total() + 1), false);
@@ -182,19 +188,25 @@ V permuted(const V& in, const P& perm) {
 
 // Fills the half list for particles already sorted by cell. Returns the largest partner count, so that
 // the caller can grow the list and build again when it did not fit.
+// With `rows` (a partial rebuild), list row k is for particle rows(k), the cells hold entries k of the
+// sorted sub-range (cell_scene: each entry's scene in the grid) and partners are stored as rows.
 inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, const ScalarView& radius,
                            const IntView& scene, int np, double skin, const View<const SortIndex*>& cell_start,
-                           const View<const int*>& cell_count, NeighborList& list) {
+                           const View<const int*>& cell_count, NeighborList& list, const IntView& rows = IntView(),
+                           const IntView& cell_scene = IntView()) {
   auto neigh = list.neigh;
   auto nnum = list.nnum;
   const int cap = list.capacity;
+  const bool mapped = rows.extent(0) > 0;
   int max_count = 0;
   Kokkos::parallel_reduce(
       "sievelab::half_list", Kokkos::RangePolicy<ExecSpace>(0, np),
-      KOKKOS_LAMBDA(int i, int& mx) {
+      KOKKOS_LAMBDA(int k, int& mx) {
+        const int i = mapped ? rows(k) : k;
         const Vec3 xi = load(x, i);
         const double ri = radius(i);
         const int si = scene(i);
+        const int base = g.scene_base(mapped ? cell_scene(k) : si);
         const int c[3] = {g.coord(0, xi.x), g.coord(1, xi.y), g.coord(2, xi.z)};
         int lo[3], hi[3];
         for (int a = 0; a < 3; ++a) {
@@ -220,20 +232,21 @@ inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, 
                 }
               }
               if (!inside) continue;
-              const int cell = g.scene_base(si) + g.index(cc[0], cc[1], cc[2]);
+              const int cell = base + g.index(cc[0], cc[1], cc[2]);
               const int begin = static_cast<int>(cell_start(cell));
               const int end = begin + cell_count(cell);
-              for (int j = begin; j < end; ++j) {
+              for (int e = begin; e < end; ++e) {
+                const int j = mapped ? rows(e) : e;
                 if (j <= i || scene(j) != si) continue;  // (other scenes only where they share the grid)
                 const Vec3 d = box.min_image(xi - load(x, j));
                 const double cut = ri + radius(j) + skin;
                 if (dot(d, d) < cut * cut) {
-                  if (count < cap) neigh(i, count) = j;
+                  if (count < cap) neigh(k, count) = j;
                   ++count;
                 }
               }
             }
-        nnum(i) = count < cap ? count : cap;
+        nnum(k) = count < cap ? count : cap;
         if (count > mx) mx = count;
       },
       Kokkos::Max<int>(max_count));
@@ -242,6 +255,27 @@ inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, 
 
 // Carries the tangential history across a rebuild. The old list is indexed in the old order; perm maps new
 // index → old index. A pair found under either partner keeps its ξ (ξ_ji = −ξ_ij).
+// The tangential history the old list holds for the pair of old rows (io, jo): found under either partner
+// (ξ_ji = −ξ_ij), zero for a new pair; written to slot s of row k of `nh`.
+KOKKOS_INLINE_FUNCTION void carry_pair_history(const View<int**>& on, const IntView& onum, const HistoryView& oh,
+                                               int io, int jo, const HistoryView& nh, int k, int s) {
+  double h0 = 0, h1 = 0, h2 = 0;
+  bool found = false;
+  for (int t = 0; t < onum(io) && !found; ++t)
+    if (on(io, t) == jo) {
+      h0 = oh(io, t, 0), h1 = oh(io, t, 1), h2 = oh(io, t, 2);
+      found = true;
+    }
+  for (int t = 0; t < onum(jo) && !found; ++t)
+    if (on(jo, t) == io) {
+      h0 = -oh(jo, t, 0), h1 = -oh(jo, t, 1), h2 = -oh(jo, t, 2);
+      found = true;
+    }
+  nh(k, s, 0) = h0;
+  nh(k, s, 1) = h1;
+  nh(k, s, 2) = h2;
+}
+
 inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, NeighborList& list,
                           int np) {
   auto on = old_list.neigh;
@@ -253,24 +287,8 @@ inline void remap_history(const NeighborList& old_list, const View<const SortInd
   Kokkos::parallel_for(
       "sievelab::remap_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
         const int io = static_cast<int>(perm(i));
-        for (int s = 0; s < nnum(i); ++s) {
-          const int jo = static_cast<int>(perm(nn(i, s)));
-          double h0 = 0, h1 = 0, h2 = 0;
-          bool found = false;
-          for (int t = 0; t < onum(io) && !found; ++t)
-            if (on(io, t) == jo) {
-              h0 = oh(io, t, 0), h1 = oh(io, t, 1), h2 = oh(io, t, 2);
-              found = true;
-            }
-          for (int t = 0; t < onum(jo) && !found; ++t)
-            if (on(jo, t) == io) {
-              h0 = -oh(jo, t, 0), h1 = -oh(jo, t, 1), h2 = -oh(jo, t, 2);
-              found = true;
-            }
-          nh(i, s, 0) = h0;
-          nh(i, s, 1) = h1;
-          nh(i, s, 2) = h2;
-        }
+        for (int s = 0; s < nnum(i); ++s)
+          carry_pair_history(on, onum, oh, io, static_cast<int>(perm(nn(i, s))), nh, i, s);
       });
 }
 

@@ -45,6 +45,7 @@ std::vector<ParticleSpec> late_spheres(int scene, double shift) {
 struct SceneARun {
   HostSnapshot scene_a;  // scene A's particles, tags as in the run alone
   long rebuilds = 0;
+  long partial = 0;      // of them, rebuilds of some scenes' rows only (core/simulation_partial_rebuild.cpp)
   long contacts = 0;     // particle–particle contacts of scene A at the end (alone)
 };
 
@@ -59,7 +60,7 @@ SceneARun alone(long steps) {
   sim.contact_counts(pc, wc);
   long contacts = 0;
   for (int c : pc) contacts += c;
-  return {sim.snapshot(), sim.rebuilds(), contacts / 2};
+  return {sim.snapshot(), sim.rebuilds(), sim.partial_rebuilds(), contacts / 2};
 }
 
 // The world: B (scene 0), A (scene 1), C (scene 2), overlapping in space; B and C shaken harder; at
@@ -98,6 +99,7 @@ SceneARun batched(long steps, int keep_spare_buffers = -1) {
   const HostSnapshot h = sim.snapshot();
   SceneARun out;
   out.rebuilds = sim.rebuilds();
+  out.partial = sim.partial_rebuilds();
   for (std::size_t i = 0; i < h.size(); ++i) {
     if (h.scene_id[i] != 1) continue;
     const int t = h.tag[i];
@@ -133,11 +135,14 @@ TEST(BatchedScenes, SceneInABatchRunsBitForBitAsAlone) {
   // the world rebuilt at other steps too (B and C move differently), so the equality is not trivial
   EXPECT_GT(b.rebuilds, a.rebuilds);
   EXPECT_GT(a.rebuilds, 10);
+  // most of the world's rebuilds touched some scenes' rows only; a scene alone never needs that
+  EXPECT_GT(b.partial, b.rebuilds / 2);
+  EXPECT_EQ(a.partial, 0);
   EXPECT_GT(a.contacts, 50);  // a shaken bed in contact: friction and wall history took part
   bool same = false;
   const double worst = worst_difference(a, b, same);
-  std::printf("[ batch ] %ld rebuilds alone, %ld in the world, %ld contacts in A; worst position difference %.3e m\n",
-              a.rebuilds, b.rebuilds, a.contacts, worst);
+  std::printf("[ batch ] %ld rebuilds alone, %ld in the world (%ld partial), %ld contacts in A; worst position difference %.3e m\n",
+              a.rebuilds, b.rebuilds, b.partial, a.contacts, worst);
   EXPECT_TRUE(same) << "worst position difference " << worst << " m";
 }
 
@@ -165,6 +170,7 @@ TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
   const SceneARun freed = batched(steps, 0), kept = batched(steps, 1);
   ASSERT_EQ(kept.scene_a.x.size(), freed.scene_a.x.size());
   EXPECT_EQ(kept.rebuilds, freed.rebuilds);
+  EXPECT_GT(kept.partial, 0);
   EXPECT_GT(kept.rebuilds, 5);
   bool same = false;
   const double worst = worst_difference(freed, kept, same);

@@ -1,0 +1,205 @@
+// A neighbour rebuild of some scenes of a batched world that touches only their rows (docs/batching.md).
+// After a full rebuild with one cell grid per scene, each scene's rows are contiguous (the sort is by
+// scene, then cell). Rebuilding scenes R then sorts, permutes and lists only R's rows, each scene within
+// its own row range, so the other scenes' rows, lists and histories are not touched at all, and a step
+// of a large batch no longer pays for the whole world whenever one scene moved. The result is the full
+// rebuild's (the same lattice cells, the same stable order on Serial): tests/dem/test_batched_scenes.cpp.
+#include <algorithm>
+#include <string>
+
+#include "core/simulation.hpp"
+
+namespace sievelab {
+
+namespace {
+
+// Gathers rows old_row(k) of v into scratch, then writes them back at rows(k): the rows of the rebuilt
+// scenes in their new order (scratch is (re)allocated when it has too few rows or another shape).
+template <class V>
+void permute_sub(const V& v, V& scratch, const IntView& rows, const IntView& old_row, int n) {
+  bool fits = scratch.extent(0) >= static_cast<std::size_t>(n);
+  for (unsigned r = 1; r < V::rank; ++r) fits = fits && scratch.extent(r) == v.extent(r);
+  if (!fits) {
+    auto layout = v.layout();
+    layout.dimension[0] = static_cast<std::size_t>(n);
+    scratch = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), layout);
+  }
+  const V tmp = scratch;
+  Kokkos::parallel_for(
+      "sievelab::permute_sub_gather", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(int k) { copy_row(tmp, v, k, old_row(k)); });
+  Kokkos::parallel_for(
+      "sievelab::permute_sub_scatter", Kokkos::RangePolicy<ExecSpace>(0, n),
+      KOKKOS_LAMBDA(int k) { copy_row(v, tmp, rows(k), k); });
+}
+
+IntView to_device(const std::vector<int>& h, const char* label) {
+  IntView d(std::string(label), h.size());
+  auto m = Kokkos::create_mirror_view(d);
+  for (std::size_t k = 0; k < h.size(); ++k) m(k) = h[k];
+  Kokkos::deep_copy(d, m);
+  return d;
+}
+
+// The first row of each scene: cell_start at each scene's first cell.
+IntView first_rows(const View<const SortIndex*>& cell_start, int nscenes, int per_scene) {
+  IntView first("scene_first_row", nscenes);
+  Kokkos::parallel_for(
+      "sievelab::scene_first_row", Kokkos::RangePolicy<ExecSpace>(0, nscenes),
+      KOKKOS_LAMBDA(int s) { first(s) = static_cast<int>(cell_start(s * per_scene)); });
+  return first;
+}
+
+// rows(k), local(k) of the rebuilt scenes' entries (range r: rows row0(r).., entries sub0(r)..); their
+// periodic coordinates wrapped and taken as the new build positions.
+void fill_sub_rows(const IntView& row0, const IntView& sub0, int nr, int n, const Box& box, const VecView& x,
+                   const VecView& xb, const IntView& rows, const IntView& local) {
+  Kokkos::parallel_for(
+      "sievelab::sub_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        int lo = 0, hi = nr - 1;  // the last range whose first entry is <= k
+        while (lo < hi) {
+          const int mid = (lo + hi + 1) / 2;
+          if (sub0(mid) <= k) lo = mid;
+          else hi = mid - 1;
+        }
+        const int i = row0(lo) + (k - sub0(lo));
+        rows(k) = i;
+        local(k) = lo;
+        for (int a = 0; a < 3; ++a) {
+          x(i, a) = box.wrap(a, x(i, a));
+          xb(i, a) = x(i, a);
+        }
+      });
+}
+
+// old_row(k): the row whose particle becomes entry k.
+struct OldRowOf {
+  IntView rows;
+  View<SortIndex*> perm;
+  IntView old_row;
+  KOKKOS_INLINE_FUNCTION void operator()(int k) const { old_row(k) = rows(static_cast<int>(perm(k))); }
+};
+
+// Carries each new pair's history from the old lists (still in `list`), then stores the new lists in the
+// rebuilt rows of `list`.
+void carry_and_store_sub_lists(const NeighborList& sub, const NeighborList& list, const IntView& rows,
+                               const IntView& local, const IntView& old_row, const IntView& row0,
+                               const IntView& sub0, int n, bool carry) {
+  const View<int**> sn = sub.neigh;
+  const IntView snum = sub.nnum;
+  const HistoryView sh = sub.hist;
+  const NeighborList old = list;
+  Kokkos::parallel_for(
+      "sievelab::sub_history", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        const int r = local(k);
+        for (int s = 0; s < snum(k); ++s) {
+          if (!carry) {
+            sh(k, s, 0) = sh(k, s, 1) = sh(k, s, 2) = 0.0;
+            continue;
+          }
+          const int kj = sub0(r) + (sn(k, s) - row0(r));  // the partner's entry (same scene)
+          carry_pair_history(old.neigh, old.nnum, old.hist, old_row(k), old_row(kj), sh, k, s);
+        }
+      });
+  Kokkos::parallel_for(
+      "sievelab::sub_list_store", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        const int i = rows(k);
+        old.nnum(i) = snum(k);
+        for (int s = 0; s < snum(k); ++s) {
+          old.neigh(i, s) = sn(k, s);
+          for (int c = 0; c < 3; ++c) old.hist(i, s, c) = sh(k, s, c);
+        }
+      });
+}
+
+}  // namespace
+
+void Simulation::record_scene_rows(const CellGrid& grid, const View<const SortIndex*>& cell_start) {
+  scene_row0_.clear();
+  if (nscenes_ < 2 || grid.nscenes != nscenes_) return;  // scenes share a grid: their rows interleave
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), first_rows(cell_start, nscenes_, grid.count()));
+  scene_row0_.assign(h.data(), h.data() + nscenes_);
+  scene_row0_.push_back(np_);
+}
+
+bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
+  if (scene_row0_.size() != static_cast<std::size_t>(nscenes_) + 1) return false;
+  std::vector<int> row0, sub0;
+  int n = 0;
+  for (int s = 0; s < nscenes_; ++s) {
+    if (s >= static_cast<int>(rebuild.size()) || rebuild[s] == 0) continue;
+    row0.push_back(scene_row0_[s]);
+    sub0.push_back(n);
+    n += scene_row0_[s + 1] - scene_row0_[s];
+  }
+  const int nr = static_cast<int>(row0.size());
+  if (nr == 0 || nr == nscenes_ || n == 0) return false;  // all scenes (or none): the full rebuild
+  sub0.push_back(n);
+  const IntView d_row0 = to_device(row0, "sub_row0"), d_sub0 = to_device(sub0, "sub_first");
+
+  // the rows of the rebuilt scenes, and of each its scene's local index
+  const IntView rows(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_rows"), n);
+  const IntView local(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_scene"), n);
+  fill_sub_rows(d_row0, d_sub0, nr, n, box_, s_.x, s_.x_build, rows, local);
+  const CellGrid grid = make_cell_grid(box_, s_.x_build, n, 2.0 * r_max_ + skin_, nr, rows);
+  if (nr > 1 && grid.nscenes != nr) return false;  // they would share a grid: the full rebuild sorts them
+  profile_.mark(StepProfile::RebuildGrid);
+  const CellSort sorted = sort_by_cell(grid, s_.x_build, local, n, IntView(), rows);
+  const IntView old_row(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_old_row"), n);
+  const auto perm = sorted.perm;
+  Kokkos::parallel_for(  // a functor: CUDA allows no device lambda in a private member's body
+      "sievelab::sub_old_row", Kokkos::RangePolicy<ExecSpace>(0, n), OldRowOf{rows, perm, old_row});
+  profile_.mark(StepProfile::RebuildSort);
+
+  ParticleState& o = spare_;  // scratch rows (kept between rebuilds on GPUs)
+  permute_sub(s_.x, o.x, rows, old_row, n);
+  permute_sub(s_.x_build, o.x_build, rows, old_row, n);
+  permute_sub(s_.v, o.v, rows, old_row, n);
+  permute_sub(s_.w, o.w, rows, old_row, n);
+  permute_sub(s_.radius, o.radius, rows, old_row, n);
+  permute_sub(s_.mass, o.mass, rows, old_row, n);
+  permute_sub(s_.inv_mass, o.inv_mass, rows, old_row, n);
+  permute_sub(s_.inv_inertia, o.inv_inertia, rows, old_row, n);
+  permute_sub(s_.w_inv_norm, o.w_inv_norm, rows, old_row, n);
+  permute_sub(s_.material, o.material, rows, old_row, n);
+  permute_sub(s_.class_id, o.class_id, rows, old_row, n);
+  permute_sub(s_.scene_id, o.scene_id, rows, old_row, n);
+  permute_sub(s_.tag, o.tag, rows, old_row, n);
+  permute_sub(s_.wall_hist, o.wall_hist, rows, old_row, n);
+  // forces and torques are zero here (a step's kick-drift cleared them)
+  if (!keep_spares_) spare_ = ParticleState{};
+  profile_.mark(StepProfile::RebuildPermute);
+
+  // the lists of the rebuilt rows, built aside (the old ones still hold the history to carry over)
+  NeighborList& sub = sub_list_;
+  sub.capacity = list_.capacity;
+  for (;;) {
+    if (sub.neigh.extent(0) < static_cast<std::size_t>(n) || sub.neigh.extent(1) != static_cast<std::size_t>(sub.capacity)) {
+      sub.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_neigh"), n, sub.capacity);
+      sub.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_nnum"), n);
+      sub.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_hist"), n, sub.capacity);
+    }
+    const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, n, skin_, sorted.cell_start,
+                                     sorted.cell_count, sub, rows, local);
+    if (need <= sub.capacity) break;
+    sub.capacity = need + need / 4 + 1;
+    Kokkos::resize(list_.neigh, np_, sub.capacity);  // wider for every row; rows kept
+    Kokkos::resize(list_.hist, np_, sub.capacity);
+    list_.capacity = sub.capacity;
+  }
+  profile_.mark(StepProfile::RebuildList);
+
+  carry_and_store_sub_lists(sub, list_, rows, local, old_row, d_row0, d_sub0, n, friction_);
+  if (!keep_spares_) {
+    const int cap = sub.capacity;
+    sub = NeighborList{};
+    sub.capacity = cap;
+  }
+  Kokkos::deep_copy(moved_, 0);
+  ++rebuilds_;
+  ++partial_rebuilds_;
+  profile_.mark(StepProfile::RebuildHistory);
+  return true;
+}
+
+}  // namespace sievelab
