@@ -485,11 +485,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
     Kokkos::deep_copy(fresh.hist, 0.0);
   }
   std::swap(list_, fresh);
-  if (!keep_spares_) {
-    const int cap = fresh.capacity;
-    fresh = NeighborList{};
-    fresh.capacity = cap;
-  }
+  if (!keep_spares_) fresh.release();
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
   profile_.mark(StepProfile::RebuildHistory);

@@ -190,11 +190,7 @@ bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
   profile_.mark(StepProfile::RebuildList);
 
   carry_and_store_sub_lists(sub, list_, rows, local, old_row, d_row0, d_sub0, n, friction_);
-  if (!keep_spares_) {
-    const int cap = sub.capacity;
-    sub = NeighborList{};
-    sub.capacity = cap;
-  }
+  if (!keep_spares_) sub.release();
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
   ++partial_rebuilds_;

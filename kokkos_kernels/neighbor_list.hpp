@@ -15,6 +15,12 @@ struct NeighborList {
   IntView nnum;       // partners per particle
   HistoryView hist;   // tangential displacement per (particle, slot), Eq. 4.4
   int capacity = 0;
+  // Frees the arrays and keeps the width (a spare list on the host, where spares are not kept).
+  void release() {
+    neigh = View<int**>();
+    nnum = IntView();
+    hist = HistoryView();
+  }
 };
 
 // A regular grid of cells at least one cut-off wide (cut-off = 2·r_max + skin), one copy per scene: the
