@@ -623,17 +623,27 @@ void Simulation::step(long n) {
 void Simulation::check_overlap(double max_ratio, long step) const {
   // Slow path, only when the monitor tripped: find the pair on the host and name it (the state may be one
   // kick-drift past the forces that tripped it, so the worst pair and the worst wall contact are compared).
-  const HostSnapshot h = snapshot();
+  // Pairs come from the neighbour list, which holds every touching pair of a scene: O(N), and never a
+  // pair of two batched scenes that merely share the space.
+  const auto H = Kokkos::HostSpace();
+  const auto x = Kokkos::create_mirror_view_and_copy(H, s_.x);
+  const auto radius = Kokkos::create_mirror_view_and_copy(H, s_.radius);
+  const auto tag = Kokkos::create_mirror_view_and_copy(H, s_.tag);
+  const auto scene = Kokkos::create_mirror_view_and_copy(H, s_.scene_id);
+  const auto cls = Kokkos::create_mirror_view_and_copy(H, s_.class_id);
+  const auto neigh = Kokkos::create_mirror_view_and_copy(H, list_.neigh);
+  const auto nnum = Kokkos::create_mirror_view_and_copy(H, list_.nnum);
   std::ostringstream msg;
   msg << "step " << step << " (t = " << step * dt_ << " s): overlap of " << 100.0 * max_ratio
       << " % of a diameter exceeds the limit of " << 100.0 * opt_.max_overlap_ratio << " %";
   double best = 0;
   int bi = -1, bj = -1;
   for (int i = 0; i < np_; ++i)
-    for (int j = i + 1; j < np_; ++j) {
-      Vec3 d = box_.min_image_any({h.x[i][0] - h.x[j][0], h.x[i][1] - h.x[j][1], h.x[i][2] - h.x[j][2]});
-      const double delta = h.radius[i] + h.radius[j] - norm(d);
-      const double ratio = delta / (2.0 * std::min(h.radius[i], h.radius[j]));
+    for (int s = 0; s < nnum(i); ++s) {
+      const int j = neigh(i, s);
+      Vec3 d = box_.min_image_any({x(i, 0) - x(j, 0), x(i, 1) - x(j, 1), x(i, 2) - x(j, 2)});
+      const double delta = radius(i) + radius(j) - norm(d);
+      const double ratio = delta / (2.0 * std::min(radius(i), radius(j)));
       if (ratio > best) best = ratio, bi = i, bj = j;
     }
   double best_wall = 0;
@@ -641,14 +651,14 @@ void Simulation::check_overlap(double max_ratio, long step) const {
   for (int i = 0; i < np_; ++i)
     for (int k = 0; k < nwalls_; ++k) {
       Vec3 n;
-      if (!spec_.walls[k].acts_on(h.scene_id[i], h.class_id[i])) continue;
-      const double delta = spec_.walls[k].max_overlap({h.x[i][0], h.x[i][1], h.x[i][2]}, h.radius[i], time_, n);
-      if (delta / (2.0 * h.radius[i]) > best_wall) best_wall = delta / (2.0 * h.radius[i]), wi = i, wk = k;
+      if (!spec_.walls[k].acts_on(scene(i), cls(i))) continue;
+      const double delta = spec_.walls[k].max_overlap({x(i, 0), x(i, 1), x(i, 2)}, radius(i), time_, n);
+      if (delta / (2.0 * radius(i)) > best_wall) best_wall = delta / (2.0 * radius(i)), wi = i, wk = k;
     }
   if (bi >= 0 && best >= best_wall)
-    msg << " between particles " << h.tag[bi] << " and " << h.tag[bj];
+    msg << " between particles " << tag(bi) << " and " << tag(bj);
   else
-    msg << " between particle " << (wi >= 0 ? h.tag[wi] : -1) << " and wall " << wk;
+    msg << " between particle " << (wi >= 0 ? tag(wi) : -1) << " and wall " << wk;
   msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
   throw SimulationError(msg.str());
 }

@@ -105,3 +105,21 @@ TEST(InputValidation, TimeStepBlowUpIsCaught) {
   Simulation sim(s, o);
   EXPECT_THROW(sim.step(100), SimulationError);
 }
+
+TEST(InputValidation, OverlapNamesTheContactNotASphereOfAnotherScene) {
+  // Spheres 0 and 1 (scene 0) overlap by 30 % of a diameter, above the 20 % limit; sphere 2 sits exactly on
+  // sphere 0 but belongs to scene 1 (batched scenes share the space and never touch). The error names the
+  // real contact, 0 and 1, with its overlap.
+  Props p;
+  SystemSpec s = empty_system(p);
+  s.add_particle(sphere(p, {0, 0, 0}));
+  s.add_particle(sphere(p, {1.4e-3, 0, 0}));
+  ParticleSpec other = sphere(p, {0, 0, 0});
+  other.scene_id = 1;
+  s.add_particle(other);
+  SimOptions o;
+  o.warn = false;
+  const std::string msg = error_of([&] { Simulation sim(s, o); });
+  EXPECT_TRUE(has(msg, "overlap of 30 %")) << msg;
+  EXPECT_TRUE(has(msg, "between particles 0 and 1")) << msg;
+}
