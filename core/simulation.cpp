@@ -469,11 +469,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   NeighborList& fresh = spare_list_;  // the list before this one, reused where its shape fits
   fresh.capacity = std::max(fresh.capacity, list_.capacity);
   for (;;) {
-    if (fresh.neigh.extent(0) != static_cast<std::size_t>(np_) || fresh.neigh.extent(1) != static_cast<std::size_t>(fresh.capacity)) {
-      fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), np_, fresh.capacity);
-      fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), np_);
-      fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), np_, fresh.capacity);
-    }
+    fresh.fit(np_);
     const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
     if (need <= fresh.capacity) break;
     fresh.capacity = need + need / 4 + 1;
@@ -568,9 +564,7 @@ void Simulation::bind_scatter() {
   scatter_rows_ = s_.force.extent(0);
 }
 
-DeviceScalar Simulation::flag_scalar(int k) const {
-  return DeviceScalar(reinterpret_cast<double*>(reinterpret_cast<char*>(flags_.data()) + offsetof(StepFlags, ratio)) + k);
-}
+DeviceScalar Simulation::flag_scalar(int k) const { return DeviceScalar(&flags_.data()->ratio[k]); }
 
 void Simulation::check_ratios() {
   // flags_host_ holds what the last force evaluation found (pair, wall; a run without walls leaves 0)
@@ -598,8 +592,7 @@ void Simulation::step(long n) {
                        s_.w_inv_norm, s_.scene_id, moved_, ip};
     // The one host synchronisation of a step: this kick-drift's monitor, and the overlap ratios the last
     // step's force kernels left (checked here, one kick-drift late, so that no launch waits on them).
-    const View<StepMonitor> mon_dev(reinterpret_cast<StepMonitor*>(reinterpret_cast<char*>(flags_.data()) +
-                                                                   offsetof(StepFlags, mon)));
+    const View<StepMonitor> mon_dev(&flags_.data()->mon);  // member addresses: nothing is read on the host
     Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon_dev);
     Kokkos::deep_copy(flags_host_, flags_);
     if (forces_unchecked_) check_ratios();

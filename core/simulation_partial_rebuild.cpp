@@ -17,13 +17,7 @@ namespace {
 // scenes in their new order (scratch is (re)allocated when it has too few rows or another shape).
 template <class V>
 void permute_sub(const V& v, V& scratch, const IntView& rows, const IntView& old_row, int n) {
-  bool fits = scratch.extent(0) >= static_cast<std::size_t>(n);
-  for (unsigned r = 1; r < V::rank; ++r) fits = fits && scratch.extent(r) == v.extent(r);
-  if (!fits) {
-    auto layout = v.layout();
-    layout.dimension[0] = static_cast<std::size_t>(n);
-    scratch = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), layout);
-  }
+  fit_rows(scratch, v, n, true);
   const V tmp = scratch;
   Kokkos::parallel_for(
       "sievelab::permute_sub_gather", Kokkos::RangePolicy<ExecSpace>(0, n),
@@ -174,11 +168,7 @@ bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
   NeighborList& sub = sub_list_;
   sub.capacity = list_.capacity;
   for (;;) {
-    if (sub.neigh.extent(0) < static_cast<std::size_t>(n) || sub.neigh.extent(1) != static_cast<std::size_t>(sub.capacity)) {
-      sub.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_neigh"), n, sub.capacity);
-      sub.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_nnum"), n);
-      sub.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "sub_hist"), n, sub.capacity);
-    }
+    sub.fit(n, true);
     const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, n, skin_, sorted.cell_start,
                                      sorted.cell_count, sub, rows, local);
     if (need <= sub.capacity) break;

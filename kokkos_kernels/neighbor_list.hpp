@@ -15,6 +15,16 @@ struct NeighborList {
   IntView nnum;       // partners per particle
   HistoryView hist;   // tangential displacement per (particle, slot), Eq. 4.4
   int capacity = 0;
+  // Arrays for n rows (at least n with at_least) of `capacity` slots, reallocated only when they differ.
+  void fit(int n, bool at_least = false) {
+    const std::size_t rows = static_cast<std::size_t>(n);
+    const bool fits = (at_least ? neigh.extent(0) >= rows : neigh.extent(0) == rows) &&
+                      neigh.extent(1) == static_cast<std::size_t>(capacity);
+    if (fits) return;
+    neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), n, capacity);
+    nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), n);
+    hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), n, capacity);
+  }
   // Frees the arrays and keeps the width (a spare list on the host, where spares are not kept).
   void release() {
     neigh = View<int**>();
@@ -166,16 +176,23 @@ KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 3> copy_row(const V& out, con
 // stays that of one copy.
 constexpr bool kKeepSpareRowsByDefault = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 
+// Makes `buf` a view shaped like `like` with n rows (at least n with at_least), reallocating only when it
+// is not already: the buffers a rebuild reuses.
+template <class V>
+void fit_rows(V& buf, const V& like, int n, bool at_least = false) {
+  const std::size_t rows = static_cast<std::size_t>(n);
+  bool fits = at_least ? buf.extent(0) >= rows : buf.extent(0) == rows;
+  for (unsigned r = 1; r < V::rank; ++r) fits = fits && buf.extent(r) == like.extent(r);
+  if (fits) return;
+  auto layout = like.layout();
+  layout.dimension[0] = rows;
+  buf = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, like.label()), layout);
+}
+
 template <class V, class P>
 void permute_rows(V& v, V& spare, const P& perm, bool keep = kKeepSpareRowsByDefault) {
   const int np = static_cast<int>(perm.extent(0));
-  bool fits = spare.extent(0) == static_cast<std::size_t>(np);
-  for (unsigned r = 1; r < V::rank; ++r) fits = fits && spare.extent(r) == v.extent(r);
-  if (!fits) {
-    auto layout = v.layout();
-    layout.dimension[0] = static_cast<std::size_t>(np);
-    spare = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, v.label()), layout);
-  }
+  fit_rows(spare, v, np);
   const V in = v, out = spare;
   Kokkos::parallel_for(
       "sievelab::permute", Kokkos::RangePolicy<ExecSpace>(0, np),
