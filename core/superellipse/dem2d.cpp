@@ -6,7 +6,7 @@
 #include <type_traits>
 
 #include "core/superellipse/geometry.hpp"
-#include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/superellipse/integrate2d.hpp"
 
 namespace sievelab::superellipse {
 
@@ -93,7 +93,8 @@ SuperellipseDem2D::SuperellipseDem2D(const Dem2DSetup& setup, const std::vector<
   mass_v_ = ScalarView("se_mass", np_);
   inv_mass_ = ScalarView("se_inv_mass", np_);
   inv_inertia_ = ScalarView("se_inv_inertia", np_);
-  w_inv_norm_ = ScalarView("se_w_inv_norm", np_);
+  cos_ = ScalarView("se_cos", np_);
+  sin_ = ScalarView("se_sin", np_);
   radius_ = ScalarView("se_radius", np_);
   shape_ = IntView("se_shape", np_);
   tag_ = IntView("se_tag", np_);
@@ -126,6 +127,8 @@ SuperellipseDem2D::SuperellipseDem2D(const Dem2DSetup& setup, const std::vector<
   Kokkos::deep_copy(v_, hv);
   Kokkos::deep_copy(w_, hw);
   Kokkos::deep_copy(theta_, ht);
+  Kokkos::parallel_for("sievelab::superellipse::frames", Kokkos::RangePolicy<ExecSpace>(0, np_),
+                       SetFrames2DKernel{frames()});
   Kokkos::deep_copy(mass_v_, hm);
   Kokkos::deep_copy(inv_mass_, him);
   Kokkos::deep_copy(inv_inertia_, hii);
@@ -156,7 +159,8 @@ void SuperellipseDem2D::rebuild_neighbors() {
   mass_v_ = permuted(mass_v_, perm);
   inv_mass_ = permuted(inv_mass_, perm);
   inv_inertia_ = permuted(inv_inertia_, perm);
-  w_inv_norm_ = permuted(w_inv_norm_, perm);
+  cos_ = permuted(cos_, perm);
+  sin_ = permuted(sin_, perm);
   radius_ = permuted(radius_, perm);
   shape_ = permuted(shape_, perm);
   tag_ = permuted(tag_, perm);
@@ -228,22 +232,14 @@ void SuperellipseDem2D::evaluate_forces() {
 }
 
 void SuperellipseDem2D::step(long n) {
-  IntegrateParams ip;
-  ip.dt = setup_.dt;
-  ip.g[0] = 0.0;
-  ip.g[1] = -setup_.gravity;
-  ip.g[2] = 0.0;
   const double half_skin2 = 0.25 * skin_ * skin_;
-  ip.half_skin2 = half_skin2;
-  const IntView moved("se_moved", 1);  // one scene: the whole system rebuilds (max_disp2 below)
+  const double gy = -setup_.gravity;
   for (long k = 0; k < n; ++k) {
-    // The sphere code's velocity Verlet (Eq. 4.1, 4.2): half kick + drift, forces, half kick. Only omega_z is
-    // ever non-zero, so w(i, 2) follows T_z / I_zz; the orientation drifts with the half-kicked omega.
-    KickDriftKernel kd{x_, v_, w_, force_, torque_, x_build_, inv_mass_, inv_inertia_, w_inv_norm_, scene_, moved, ip};
-    StepMonitor mon;
+    // Velocity Verlet (Eq. 4.1, 4.2 in 2D): half kick + drift (and the orientation with the half-kicked omega, and
+    // its frame), forces, half kick.
+    KickDrift2DKernel kd{x_, v_, w_, force_, torque_, x_build_, inv_mass_, inv_inertia_, frames(), setup_.dt, gy};
+    Monitor2D mon;
     Kokkos::parallel_reduce("sievelab::superellipse::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon);
-    Kokkos::parallel_for("sievelab::superellipse::orientation", Kokkos::RangePolicy<ExecSpace>(0, np_),
-                         OrientationDriftKernel{theta_, w_, setup_.dt});
     if (mon.nonfinite > 0)
       throw std::runtime_error("superellipse DEM: step " + std::to_string(steps_ + 1) + ": " +
                                std::to_string(mon.nonfinite) + " particle(s) with a non-finite position or velocity");
@@ -251,7 +247,7 @@ void SuperellipseDem2D::step(long n) {
     ++steps_;
     if (mon.max_disp2 > half_skin2) rebuild_neighbors();
     compute_forces(setup_.dt);
-    KickKernel kick{v_, w_, force_, torque_, inv_mass_, inv_inertia_, ip};
+    Kick2DKernel kick{v_, w_, force_, torque_, inv_mass_, inv_inertia_, setup_.dt, gy};
     Kokkos::parallel_for("sievelab::superellipse::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
   }
 }

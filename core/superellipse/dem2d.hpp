@@ -8,6 +8,7 @@
 
 #include "kokkos_kernels/neighbor_list.hpp"
 #include "kokkos_kernels/superellipse/dem2d_kernels.hpp"
+#include "kokkos_kernels/superellipse/integrate2d.hpp"
 
 namespace sievelab::superellipse {
 
@@ -83,7 +84,9 @@ class SuperellipseDem2D {
   double max_overlap_seen_ = 0;
 
   VecView x_, v_, w_, force_, torque_, x_build_;
-  ScalarView theta_, mass_v_, inv_mass_, inv_inertia_, w_inv_norm_, radius_;
+  Frames2D frames() const { return {theta_, cos_, sin_}; }
+
+  ScalarView theta_, cos_, sin_, mass_v_, inv_mass_, inv_inertia_, radius_;
   IntView shape_, tag_, scene_;
   View<double* [kWalls2D]> wall_hist_;
   NeighborList list_;
