@@ -20,11 +20,14 @@ add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(analyses)
 target_link_libraries(sievelab_core PUBLIC sievelab_kernels sievelab_io sievelab_scene sievelab_analyses PRIVATE sievelab_warnings)
-# CPU builds that run where they are built may use the whole instruction set (FMA) in the DEM kernels,
+# CPU builds that run where they are built may use the whole instruction set (AVX2) in the DEM kernels,
 # which are instantiated here. PRIVATE on purpose: Eigen's types change layout with -march (AVX-512
-# alignment), so ml/ and everything linking it must keep the default flags.
+# alignment), so ml/ and everything linking it must keep the default flags. No contraction into FMA
+# instructions: it depends on the shape of the code around an expression (the kick-drift kernel with the
+# previous step's closing kick fused in rounds differently from the two kernels apart), and the Serial
+# bit-for-bit guarantees (restarts, batched scenes) must hold in a native build as in the default one.
 if(SIEVELAB_NATIVE)
-  target_compile_options(sievelab_core PRIVATE -march=native)
+  target_compile_options(sievelab_core PRIVATE -march=native -ffp-contract=off)
 endif()
 
 if(SIEVELAB_ENABLE_SUPERELLIPSE)

@@ -144,6 +144,9 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
     std::cerr << "sievelab: warning: dt = " << dt_ << " s is above the rule dt_rule = " << dt_rule_ << " s\n";
   r_max_ = opt_.r_max;
   keep_spares_ = opt_.keep_spare_buffers < 0 ? kKeepSpareRowsByDefault : opt_.keep_spare_buffers > 0;
+  if (opt_.rebuild_join >= 0 && !(opt_.rebuild_join > 0 && opt_.rebuild_join <= 1))
+    throw InputError("rebuild_join = " + num(opt_.rebuild_join) + " must be in (0, 1]");
+  rebuild_join_ = opt_.rebuild_join < 0 ? kRebuildJoinByDefault : opt_.rebuild_join;
   for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
   skin_ = opt_.skin > 0 ? opt_.skin : 0.2 * r_max_;
   if (!(opt_.skin >= 0)) throw InputError("skin = " + num(opt_.skin) + " must be >= 0");
@@ -438,20 +441,8 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   const auto perm = Kokkos::subview(sorted.perm, std::make_pair(0, np_));
   View<const SortIndex*> perm_c = perm;
   ParticleState& o = spare_;  // the rows before the sort end up here, for the next rebuild to reuse
-  permute_rows(s_.x, o.x, perm, keep_spares_);
-  permute_rows(s_.x_build, o.x_build, perm, keep_spares_);
-  permute_rows(s_.v, o.v, perm, keep_spares_);
-  permute_rows(s_.w, o.w, perm, keep_spares_);
-  permute_rows(s_.radius, o.radius, perm, keep_spares_);
-  permute_rows(s_.mass, o.mass, perm, keep_spares_);
-  permute_rows(s_.inv_mass, o.inv_mass, perm, keep_spares_);
-  permute_rows(s_.inv_inertia, o.inv_inertia, perm, keep_spares_);
-  permute_rows(s_.w_inv_norm, o.w_inv_norm, perm, keep_spares_);
-  permute_rows(s_.material, o.material, perm, keep_spares_);
-  permute_rows(s_.class_id, o.class_id, perm, keep_spares_);
-  permute_rows(s_.scene_id, o.scene_id, perm, keep_spares_);
-  permute_rows(s_.tag, o.tag, perm, keep_spares_);
-  permute_rows(s_.wall_hist, o.wall_hist, perm, keep_spares_);
+  const bool keep = keep_spares_;
+  for_each_sorted_field(s_, o, [&](auto& v, auto& spare) { permute_rows(v, spare, perm, keep); });
   if (s_.force.extent(0) != static_cast<std::size_t>(np_)) {  // particles removed: new force arrays
     s_.force = permuted(s_.force, perm);
     s_.torque = permuted(s_.torque, perm);
@@ -585,9 +576,12 @@ void Simulation::step(long n) {
   for (int a = 0; a < 3; ++a) ip.g[a] = spec_.gravity[a];
   ip.lock_rotation = opt_.lock_rotation ? 1 : 0;
   const double half_skin2 = 0.25 * skin_ * skin_;
-  ip.half_skin2 = half_skin2;
+  ip.join_skin2 = rebuild_join_ * rebuild_join_ * half_skin2;
   profile_.mark(StepProfile::Host);  // what the caller did since the last step
   for (long k = 0; k < n; ++k) {
+    // a step's closing half kick is the next kick-drift's first part; the last one, below, leaves the
+    // velocities synchronous with the positions when step() returns
+    ip.closing_kick = k > 0 ? 1 : 0;
     KickDriftKernel kd{s_.x, s_.v, s_.w, s_.force, s_.torque, s_.x_build, s_.inv_mass, s_.inv_inertia,
                        s_.w_inv_norm, s_.scene_id, moved_, ip};
     // The one host synchronisation of a step: this kick-drift's monitor, and the overlap ratios the last
@@ -601,11 +595,13 @@ void Simulation::step(long n) {
     profile_.mark(StepProfile::KickDrift);
     time_ += dt_;
     ++steps_;
-    if (mon.max_disp2 > half_skin2) {  // the scenes that moved (flags set by the kick-drift kernel)
+    if (mon.max_disp2 > half_skin2) {  // some scene must: it and the scenes that join it (flagged by kick-drift)
       auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), moved_);
       rebuild_scenes(IntView(), 0, std::vector<int>(h.data(), h.data() + nscenes_), true);
     }
     compute_forces(dt_);
+  }
+  if (n > 0) {
     KickKernel kick{s_.v, s_.w, s_.force, s_.torque, s_.inv_mass, s_.inv_inertia, ip};
     Kokkos::parallel_for("sievelab::kick", Kokkos::RangePolicy<ExecSpace>(0, np_), kick);
     profile_.mark(StepProfile::Kick);

@@ -29,6 +29,12 @@ struct SimOptions {
   // Keep the buffers a neighbour rebuild sorts into for the next one (1), free them (0), or the backend's
   // choice (−1: kept on GPUs, where allocating synchronises the device; freed on the host).
   int keep_spare_buffers = -1;
+  // Batched worlds: when some scene must be rebuilt (a particle moved more than skin/2), the scenes whose
+  // largest displacement exceeds rebuild_join × skin/2 are rebuilt with it, so that many scenes share one
+  // rebuild instead of each paying for its own. 1: only the scenes that must (a scene then runs bit for bit
+  // as alone on Serial); −1: the backend's choice (0.5 on GPUs, where a rebuild's cost is mostly fixed
+  // latency; 1 on the host, where it is proportional to the rows rebuilt).
+  double rebuild_join = -1;
 };
 
 // A region that removes the particles entering it: coordinate `axis` below `below` or above `above`, for
@@ -67,6 +73,16 @@ struct ParticleState {
   IntView material, class_id, scene_id, tag;
   HistoryView wall_hist;  // (particle, wall slot)
 };
+
+// The rows a neighbour rebuild sorts: every per-particle view but force and torque (zero at a step's
+// rebuild; the rare other cases are sorted apart). f(a.view, b.view) for each; callable in kernels.
+template <class S, class F>
+KOKKOS_INLINE_FUNCTION void for_each_sorted_field(S& a, S& b, const F& f) {
+  f(a.x, b.x), f(a.x_build, b.x_build), f(a.v, b.v), f(a.w, b.w);
+  f(a.radius, b.radius), f(a.mass, b.mass), f(a.inv_mass, b.inv_mass), f(a.inv_inertia, b.inv_inertia);
+  f(a.w_inv_norm, b.w_inv_norm), f(a.material, b.material), f(a.class_id, b.class_id);
+  f(a.scene_id, b.scene_id), f(a.tag, b.tag), f(a.wall_hist, b.wall_hist);
+}
 
 // A host copy of the state, ordered by tag (the order particles were added; tags of removed particles are
 // not reused, so after a removal index and tag differ: `tag` holds them).
@@ -185,7 +201,8 @@ class Simulation {
   View<Wall*> walls_;
   View<WallMotion*> motion_;
   SceneWalls scene_walls_;
-  IntView moved_;  // per scene: some particle moved more than skin/2 this step
+  IntView moved_;  // per scene: some particle moved more than rebuild_join × skin/2 since its build
+  double rebuild_join_ = 1;
   ScatterVec force_scatter_, torque_scatter_;
   const double* scatter_bound_to_ = nullptr;  // s_.force.data() and rows the scatter views were made for
   std::size_t scatter_rows_ = 0;

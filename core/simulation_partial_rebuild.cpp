@@ -13,18 +13,25 @@ namespace sievelab {
 
 namespace {
 
-// Gathers rows old_row(k) of v into scratch, then writes them back at rows(k): the rows of the rebuilt
-// scenes in their new order (scratch is (re)allocated when it has too few rows or another shape).
-template <class V>
-void permute_sub(const V& v, V& scratch, const IntView& rows, const IntView& old_row, int n) {
-  fit_rows(scratch, v, n, true);
-  const V tmp = scratch;
-  Kokkos::parallel_for(
-      "sievelab::permute_sub_gather", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(int k) { copy_row(tmp, v, k, old_row(k)); });
-  Kokkos::parallel_for(
-      "sievelab::permute_sub_scatter", Kokkos::RangePolicy<ExecSpace>(0, n),
-      KOKKOS_LAMBDA(int k) { copy_row(v, tmp, rows(k), k); });
+// Row to(k) of every sorted field of `out` gets row from(k) of `in` (one kernel for all the fields: a
+// partial rebuild is frequent in a large batch, and on a GPU its cost is mostly launches).
+struct CopySortedRows {
+  ParticleState out, in;
+  IntView to, from;  // empty: k
+  KOKKOS_INLINE_FUNCTION void operator()(int k) const {
+    const int i = to.extent(0) > 0 ? to(k) : k, j = from.extent(0) > 0 ? from(k) : k;
+    for_each_sorted_field(out, in, [&](const auto& a, const auto& b) { copy_row(a, b, i, j); });
+  }
+};
+
+// Gathers rows old_row(k) into scratch, then writes them back at rows(k): the rows of the rebuilt scenes
+// in their new order (scratch's views are (re)allocated when they have too few rows or another shape).
+void permute_sub(ParticleState& s, ParticleState& scratch, const IntView& rows, const IntView& old_row, int n) {
+  for_each_sorted_field(scratch, s, [&](auto& buf, const auto& like) { fit_rows(buf, like, n, true); });
+  Kokkos::parallel_for("sievelab::permute_sub_gather", Kokkos::RangePolicy<ExecSpace>(0, n),
+                       CopySortedRows{scratch, s, IntView(), old_row});
+  Kokkos::parallel_for("sievelab::permute_sub_scatter", Kokkos::RangePolicy<ExecSpace>(0, n),
+                       CopySortedRows{s, scratch, rows, IntView()});
 }
 
 IntView to_device(const std::vector<int>& h, const char* label) {
@@ -145,21 +152,7 @@ bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
       "sievelab::sub_old_row", Kokkos::RangePolicy<ExecSpace>(0, n), OldRowOf{rows, perm, old_row});
   profile_.mark(StepProfile::RebuildSort);
 
-  ParticleState& o = spare_;  // scratch rows (kept between rebuilds on GPUs)
-  permute_sub(s_.x, o.x, rows, old_row, n);
-  permute_sub(s_.x_build, o.x_build, rows, old_row, n);
-  permute_sub(s_.v, o.v, rows, old_row, n);
-  permute_sub(s_.w, o.w, rows, old_row, n);
-  permute_sub(s_.radius, o.radius, rows, old_row, n);
-  permute_sub(s_.mass, o.mass, rows, old_row, n);
-  permute_sub(s_.inv_mass, o.inv_mass, rows, old_row, n);
-  permute_sub(s_.inv_inertia, o.inv_inertia, rows, old_row, n);
-  permute_sub(s_.w_inv_norm, o.w_inv_norm, rows, old_row, n);
-  permute_sub(s_.material, o.material, rows, old_row, n);
-  permute_sub(s_.class_id, o.class_id, rows, old_row, n);
-  permute_sub(s_.scene_id, o.scene_id, rows, old_row, n);
-  permute_sub(s_.tag, o.tag, rows, old_row, n);
-  permute_sub(s_.wall_hist, o.wall_hist, rows, old_row, n);
+  permute_sub(s_, spare_, rows, old_row, n);  // spare_: scratch rows (kept between rebuilds on GPUs)
   // forces and torques are zero here (a step's kick-drift cleared them)
   if (!keep_spares_) spare_ = ParticleState{};
   profile_.mark(StepProfile::RebuildPermute);

@@ -28,13 +28,17 @@ struct StepFlags {
 
 struct IntegrateParams {
   double dt = 0;
-  double half_skin2 = 0;  // (skin/2)²: a particle that moved farther marks its scene for a rebuild
+  double join_skin2 = 0;  // (rebuild_join·skin/2)²: a particle that moved farther marks its scene to join one
   double g[3] = {0, 0, 0};
   int lock_rotation = 0;
+  int closing_kick = 0;  // kick-drift: first the last step's closing half kick (the same forces), fused
 };
 
 // Half kick with the last forces, drift, then zero the force and torque arrays for the next accumulation.
-// moved(s) is set for a scene s of which some particle moved more than skin/2 since its last build.
+// With closing_kick, the previous step's closing half kick (KickKernel) comes first, with the same forces
+// and the same arithmetic: one pass over the rows per step instead of two, and the same numbers.
+// moved(s) is set for a scene s of which some particle moved more than rebuild_join·skin/2 since its last
+// build; the monitor's largest displacement says whether some scene must be rebuilt.
 struct KickDriftKernel {
   VecView x, v, w, force, torque, x_build;
   ScalarView inv_mass, inv_inertia, w_inv_norm;
@@ -46,21 +50,27 @@ struct KickDriftKernel {
     double d2 = 0.0;
     bool bad = false;
     for (int a = 0; a < 3; ++a) {
-      const double va = v(i, a) + h * (force(i, a) * inv_mass(i) + p.g[a]);
+      double va = v(i, a);
+      double wa = w(i, a);
+      if (p.closing_kick) {
+        va += h * (force(i, a) * inv_mass(i) + p.g[a]);
+        wa += h * torque(i, a) * inv_inertia(i);
+      }
+      va = va + h * (force(i, a) * inv_mass(i) + p.g[a]);
       v(i, a) = va;
       const double xa = x(i, a) + p.dt * va;
       x(i, a) = xa;
       const double da = xa - x_build(i, a);
       d2 += da * da;
       if (!(xa == xa) || !(va == va) || Kokkos::Experimental::fabs(xa) > 1e30) bad = true;
-      if (!p.lock_rotation) w(i, a) += h * torque(i, a) * inv_inertia(i);
+      if (!p.lock_rotation) w(i, a) = wa + h * torque(i, a) * inv_inertia(i);
       force(i, a) = 0.0;  // used: the force kernels accumulate this step's forces from zero
       torque(i, a) = 0.0;
     }
     const double w2 = w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2);
     w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
-    if (d2 > p.half_skin2) moved(scene(i)) = 1;  // every writer writes 1
+    if (d2 > p.join_skin2) moved(scene(i)) = 1;  // every writer writes 1
     if (bad) mon.nonfinite += 1;
   }
 };

@@ -175,6 +175,8 @@ KOKKOS_INLINE_FUNCTION std::enable_if_t<V::rank == 3> copy_row(const V& out, con
 // by default the spare is kept; on the host it is freed at once (keep = false), so memory per particle
 // stays that of one copy.
 constexpr bool kKeepSpareRowsByDefault = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+// SimOptions::rebuild_join's default: scenes of a batch share rebuilds on GPUs (see there).
+constexpr double kRebuildJoinByDefault = kKeepSpareRowsByDefault ? 0.5 : 1.0;
 
 // Makes `buf` a view shaped like `like` with n rows (at least n with at_least), reallocating only when it
 // is not already: the buffers a rebuild reuses.

@@ -64,6 +64,8 @@ BatchWorld make_batch_world(const std::vector<const SceneSpec*>& scenes) {
     b.options.dt_rule = std::min(b.options.dt_rule, o.dt_rule);
     b.options.force_dt = b.options.force_dt || o.force_dt;
     b.options.max_overlap_ratio = std::max(b.options.max_overlap_ratio, o.max_overlap_ratio);
+    if (o.rebuild_join >= 0)  // the smallest one a scene sets; the backend's default where none does
+      b.options.rebuild_join = b.options.rebuild_join < 0 ? o.rebuild_join : std::min(b.options.rebuild_join, o.rebuild_join);
   }
   if (!alone) {
     b.options.dt = dt;

@@ -65,7 +65,7 @@ SceneARun alone(long steps) {
 
 // The world: B (scene 0), A (scene 1), C (scene 2), overlapping in space; B and C shaken harder; at
 // steps / 2, C gets spheres, then A gets its own, and a sink takes C's new spheres one step later.
-SceneARun batched(long steps, int keep_spare_buffers = -1) {
+SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join = 1.0) {
   SystemSpec world = one_scene(1e-4, 0, 0);  // box and materials; particles and walls replaced below
   world.particles.clear();
   world.walls.clear();
@@ -82,6 +82,7 @@ SceneARun batched(long steps, int keep_spare_buffers = -1) {
   }
   SimOptions opt;
   opt.keep_spare_buffers = keep_spare_buffers;
+  opt.rebuild_join = rebuild_join;
   Simulation sim(world, opt);
   EXPECT_EQ(sim.scenes(), 3);
   sim.step(steps / 2);
@@ -175,4 +176,24 @@ TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
   bool same = false;
   const double worst = worst_difference(freed, kept, same);
   EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+}
+
+// Scenes that join another's rebuild (SimOptions::rebuild_join < 1, the GPU default) share rebuild events:
+// the world rebuilds less often, and scene A still moves as alone. A scene rebuilt early has another row
+// order, so its force sums differ by round-off, which the contacts amplify; over 3000 steps (the spheres
+// land on the shaken floors, 2 mm below their start, with rebuilds of every scene) the bound of 1e-7 m is
+// 5e-5 of a diameter, while a contact missed because a list was stale would change an overlap of order
+// 1e-5 m (the beds' weight on soft spheres) and move the spheres by that much.
+TEST(BatchedScenes, JoinedRebuildsAreFewerAndChangeOnlyRoundOff) {
+  const long steps = 3000;
+  const SceneARun a = alone(steps), own = batched(steps, -1, 1.0), joined = batched(steps, -1, 0.5);
+  ASSERT_EQ(joined.scene_a.x.size(), a.scene_a.x.size());
+  bool same = false;
+  const double worst = worst_difference(a, joined, same);
+  const double worst_own = worst_difference(a, own, same);
+  std::printf("[ batch ] %ld steps: %ld rebuilds alone, %ld in the world, %ld when joined; worst position difference %.3e m joined, %.3e m not\n",
+              steps, a.rebuilds, own.rebuilds, joined.rebuilds, worst, worst_own);
+  EXPECT_GT(a.rebuilds, 2);
+  EXPECT_LT(joined.rebuilds, own.rebuilds);
+  EXPECT_LT(worst, 1e-7);
 }

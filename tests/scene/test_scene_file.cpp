@@ -238,6 +238,13 @@ TEST(SceneDefaults, MaxOverlapIsSetAndChecked) {
   EXPECT_THAT(parse_error(kMinimal, {"scene.max_overlap=-0.1"}), HasSubstr("scene.max_overlap"));
 }
 
+TEST(SceneDefaults, RebuildJoinIsTheBackendsUnlessSetWithinZeroToOne) {
+  EXPECT_DOUBLE_EQ(parse_scene(kMinimal, "inline.toml", {}).rebuild_join, -1.0);
+  EXPECT_DOUBLE_EQ(parse_scene(kMinimal, "inline.toml", {"scene.rebuild_join=0.6"}).rebuild_join, 0.6);
+  EXPECT_THAT(parse_error(kMinimal, {"scene.rebuild_join=1.5"}), HasSubstr("scene.rebuild_join: must be in (0, 1]"));
+  EXPECT_THAT(parse_error(kMinimal, {"scene.rebuild_join=0"}), HasSubstr("scene.rebuild_join"));
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Includes and overrides
 
