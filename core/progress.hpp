@@ -1,5 +1,6 @@
 #pragma once
-// A progress line for long runs: simulated time, steps per second, ETA (stderr, about once a second).
+// A progress line for long runs: simulated time, steps per second, ETA and the wall time of this leg so far
+// (stderr, about once a second; bench/batch/bench_percolation_batch.sh reads the last).
 #include <chrono>
 #include <cstdio>
 
@@ -21,8 +22,8 @@ class Progress {
     const double frac = t_end_ > 0 ? t / t_end_ : 1.0;
     const double done = t - t_start_;  // simulated in this leg
     const double eta = done > 0 ? elapsed * (t_end_ - t) / done : 0.0;
-    std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.0f steps/s  ETA %.0f s\n", t, t_end_, 100.0 * frac, rate,
-                 eta);
+    std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.0f steps/s  ETA %.0f s  elapsed %.1f s\n", t, t_end_,
+                 100.0 * frac, rate, eta, elapsed);
     last_ = now;
   }
 
