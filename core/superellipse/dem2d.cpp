@@ -27,7 +27,9 @@ void check_setup(const Dem2DSetup& s, const std::vector<Particle2D>& particles) 
   if (s.method == ContactMethod::table)
     for (int k = 0; k < kPairTypes; ++k)
       if (!s.tables[k].nodes.empty() &&
-          s.tables[k].nodes.size() != static_cast<std::size_t>(s.tables[k].n) * s.tables[k].n * kTableComponents)
+          (s.tables[k].n < 4 || s.tables[k].n % 2 != 0 ||
+           s.tables[k].nodes.size() !=
+               static_cast<std::size_t>(table_rows(s.tables[k].n)) * table_cols(s.tables[k].n) * kTableComponents))
         bad("table " + std::to_string(k) + " has the wrong number of node values");
 }
 
@@ -63,19 +65,26 @@ SuperellipseDem2D::SuperellipseDem2D(const Dem2DSetup& setup, const std::vector<
   }
   r_max_ = 0;
   for (int k = 0; k < nshapes; ++k) r_max_ = std::max(r_max_, models_.radius[k]);
+  // Table 7-2 constants per pair type (type = shape of i + shape of j) and per shape against a wall, whose radius
+  // of curvature is infinite (as the wall state of WallForce2DKernel).
+  for (int ti = 0; ti < kMaxShapes; ++ti) {
+    for (int tj = ti; tj < kMaxShapes; ++tj)
+      models_.constants[ti + tj] = pair_constants(setup_.material, models_.radius[ti], models_.radius[tj]);
+    models_.wall_constants[ti] = pair_constants(setup_.material, models_.radius[ti], 1e100);
+  }
   skin_ = setup_.skin > 0 ? setup_.skin : 0.2 * r_max_;
   for (int k = 0; k < kPairTypes; ++k) {
     const PairTable& t = setup_.tables[k];
     models_.use_table[k] = setup_.method == ContactMethod::table && !t.nodes.empty() ? 1 : 0;
     if (!models_.use_table[k]) {
-      models_.tables[k] = {0, nullptr, 1.0};
+      models_.tables[k] = {0, nullptr, nullptr, 1.0};
       continue;
     }
     table_nodes_[k] = View<double*>("se_table_nodes", t.nodes.size());
     auto h = Kokkos::create_mirror_view(table_nodes_[k]);
     for (std::size_t q = 0; q < t.nodes.size(); ++q) h(q) = t.nodes[q];
     Kokkos::deep_copy(table_nodes_[k], h);
-    models_.tables[k] = {t.n, table_nodes_[k].data(), t.length_scale};
+    models_.tables[k] = {t.n, table_nodes_[k].data(), nullptr, t.length_scale};
   }
   // The walls bound x; y is open upwards. The cell grid spans the particles' bounding box (not periodic).
   box_.lo[0] = 0.0;
@@ -194,7 +203,7 @@ void SuperellipseDem2D::compute_forces(double history_dt) {
     force_scatter_.reset_except(force_);
     torque_scatter_.reset_except(torque_);
   }
-  const ParticleViews2D pv{x_, v_, w_, theta_, mass_v_, shape_};
+  const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
   PairForce2DKernel pk{pv, list_.neigh, list_.nnum, list_.hist, models_, setup_.material, history_dt,
                        force_scatter_, torque_scatter_};
   const PairStats ps = setup_.method == ContactMethod::table ? launch_pairs<TagTable>(pk, np_)
@@ -281,7 +290,7 @@ std::vector<std::array<double, 3>> SuperellipseDem2D::forces() const {
 
 std::vector<int> SuperellipseDem2D::contact_counts(bool exact_geometry) const {
   IntView count("se_contact_count", np_);
-  const ParticleViews2D pv{x_, v_, w_, theta_, mass_v_, shape_};
+  const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
   ContactCount2DKernel ck{pv, list_.neigh, list_.nnum, list_.hist, models_, count};
   const int failures = setup_.method == ContactMethod::table && !exact_geometry ? launch_counts<TagTable>(ck, np_)
                                                                                  : launch_counts<TagExact>(ck, np_);

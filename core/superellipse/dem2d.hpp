@@ -17,7 +17,7 @@ enum class ContactMethod { exact, table };
 // Node values of one pair type's table (FourierTableGrids::interleaved) and the factor on its lengths.
 struct PairTable {
   int n = 0;
-  std::vector<double> nodes;  // n * n * kTableComponents; empty: this pair type uses the exact solver
+  std::vector<double> nodes;  // table_rows(n) * table_cols(n) * kTableComponents; empty: the exact solver
   double length_scale = 1.0;
 };
 

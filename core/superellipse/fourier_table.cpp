@@ -35,7 +35,7 @@ FourierTableModel make_fourier_table(const ShapePair& shapes, const OverlapGrids
 }
 
 FourierTableView FourierTableGrids::view(double length_scale) const {
-  return {values.n, interleaved.data(), length_scale};
+  return {values.n, interleaved.data(), onset.data(), length_scale};
 }
 
 FourierTableGrids evaluate_fourier_table(const FourierTableModel& m) {
@@ -48,18 +48,26 @@ FourierTableGrids evaluate_fourier_table(const FourierTableModel& m) {
   t.values.n1y = inverse_series(m.n1y);
   t.values.c0x = inverse_series(m.c0x);
   t.values.c0y = inverse_series(m.c0y);
-  const std::size_t nodes = t.values.h_max.size();
-  t.interleaved.resize(nodes * kTableComponents);
-  for (std::size_t k = 0; k < nodes; ++k) {
-    double* v = &t.interleaved[k * kTableComponents];
-    v[0] = t.values.h_max[k];
-    v[1] = t.values.n0x[k];
-    v[2] = t.values.n0y[k];
-    v[3] = t.values.n1x[k];
-    v[4] = t.values.n1y[k];
-    v[5] = t.values.c0x[k];
-    v[6] = t.values.c0y[k];
-  }
+  // The rows theta in [0, pi/2] (and one beyond) and the columns phi in [0, pi) of the full grid: the symmetry
+  // classes of fourier_table_lookup.hpp.
+  const int n = m.n, rows = table_rows(n), cols = table_cols(n);
+  if (n < 4 || n % 2 != 0 || rows > n)
+    throw std::invalid_argument("evaluate_fourier_table: grid size must be even and at least 4, got " +
+                                std::to_string(n));
+  t.interleaved.resize(static_cast<std::size_t>(rows) * cols * kTableComponents);
+  t.onset.resize(static_cast<std::size_t>(rows) * cols * 2);
+  for (int r = 0; r < rows; ++r)
+    for (int q = 0; q < cols; ++q) {
+      const std::size_t full = static_cast<std::size_t>(r) * n + q, node = static_cast<std::size_t>(r) * cols + q;
+      double* v = &t.interleaved[node * kTableComponents];
+      v[0] = t.values.h_max[full];
+      v[1] = t.values.n0x[full];
+      v[2] = t.values.n0y[full];
+      v[3] = t.values.n1x[full];
+      v[4] = t.values.n1y[full];
+      t.onset[node * 2] = t.values.c0x[full];
+      t.onset[node * 2 + 1] = t.values.c0y[full];
+    }
   return t;
 }
 

@@ -28,7 +28,10 @@ FourierTableModel make_fourier_table(const ShapePair& shapes, const OverlapGrids
 // Node values of the truncated series (Eq. 7.13), ready for Eq. 7.14 lookups through view().
 struct FourierTableGrids {
   OverlapGrids values;              // one grid per parameter
-  std::vector<double> interleaved;  // the same, interleaved per node for FourierTableView
+  // The nodes of one symmetry class (fourier_table_lookup.hpp: theta in [0, pi/2], phi in [0, pi)), interleaved
+  // per node for FourierTableView: h_max, n0, n1 in `interleaved`, the onset point c0 in `onset`.
+  std::vector<double> interleaved;
+  std::vector<double> onset;
   FourierTableView view(double length_scale = 1.0) const;
 };
 FourierTableGrids evaluate_fourier_table(const FourierTableModel& model);

@@ -36,12 +36,28 @@ struct Body {
   double angle;
 };
 
+// A body with the cosine and sine of its orientation (the DEM computes them once per particle and step).
+struct OrientedBody {
+  Shape shape;
+  Vec2 position;
+  double angle, c, s;
+  OrientedBody() = default;
+  // Five values, so that a braced Body {shape, position, angle} never converts to this silently.
+  KOKKOS_INLINE_FUNCTION OrientedBody(const Shape& sh, Vec2 x, double a, double cos_a, double sin_a)
+      : shape(sh), position(x), angle(a), c(cos_a), s(sin_a) {}
+};
+
+KOKKOS_INLINE_FUNCTION OrientedBody oriented(const Body& b) {
+  return {b.shape, b.position, b.angle, Kokkos::Experimental::cos(b.angle), Kokkos::Experimental::sin(b.angle)};
+}
+
 struct ContactGeometry {
   ContactStatus status;
   double depth;         // d_n: > 0 when overlapping, -gap when separated
   Vec2 normal;          // unit normal from i towards j (world frame)
   Vec2 point;           // contact point (P_i + P_j) / 2
-  double normal_angle;  // angle of `normal`: pass it back as the warm start of the next step
+  double normal_angle;  // angle of `normal`: pass it back as the warm start of the next step (the exact solver and
+                        // the Body overloads set it; the DEM's OrientedBody table lookup leaves it 0)
   int evaluations;      // support-point evaluations spent (cost diagnostics)
   KOKKOS_INLINE_FUNCTION bool ok() const { return status == ContactStatus::converged; }
 };
@@ -72,15 +88,8 @@ struct OverlapSample {
   Vec2 body_pi, body_pj;  // the same in each body frame (for the curvature)
 };
 
-KOKKOS_INLINE_FUNCTION PreparedPair prepare(const Body& i, const Body& j) {
-  return {i.shape,
-          j.shape,
-          i.position,
-          j.position,
-          Kokkos::Experimental::cos(i.angle),
-          Kokkos::Experimental::sin(i.angle),
-          Kokkos::Experimental::cos(j.angle),
-          Kokkos::Experimental::sin(j.angle),
+KOKKOS_INLINE_FUNCTION PreparedPair prepare(const OrientedBody& i, const OrientedBody& j) {
+  return {i.shape, j.shape, i.position, j.position, i.c, i.s, j.c, j.s,
           i.shape.a + i.shape.b + j.shape.a + j.shape.b};
 }
 
@@ -301,8 +310,8 @@ KOKKOS_INLINE_FUNCTION ContactGeometry solve_common_normal_cold(const detail::Pr
 
 // Exact CN contact of bodies i and j. `warm_angle` is the normal angle of the previous step (or any finite
 // guess); pass `has_warm = false` for a cold solve.
-KOKKOS_INLINE_FUNCTION ContactGeometry solve_common_normal(const Body& i, const Body& j, bool has_warm = false,
-                                                           double warm_angle = 0.0,
+KOKKOS_INLINE_FUNCTION ContactGeometry solve_common_normal(const OrientedBody& i, const OrientedBody& j,
+                                                           bool has_warm = false, double warm_angle = 0.0,
                                                            const CommonNormalOptions& opt = CommonNormalOptions{}) {
   if (!is_valid_shape(i.shape) || !is_valid_shape(j.shape) || !detail::finite(i.position.x) ||
       !detail::finite(i.position.y) || !detail::finite(j.position.x) || !detail::finite(j.position.y) ||
@@ -317,6 +326,12 @@ KOKKOS_INLINE_FUNCTION ContactGeometry solve_common_normal(const Body& i, const 
       return detail::make_result(o, detail::wrap_angle(beta), evaluations);
   }
   return solve_common_normal_cold(p, opt, evaluations);
+}
+
+KOKKOS_INLINE_FUNCTION ContactGeometry solve_common_normal(const Body& i, const Body& j, bool has_warm = false,
+                                                           double warm_angle = 0.0,
+                                                           const CommonNormalOptions& opt = CommonNormalOptions{}) {
+  return solve_common_normal(oriented(i), oriented(j), has_warm, warm_angle, opt);
 }
 
 // Onset of contact in the body frame of i (thesis Figure 7-2b): j has orientation phi and its centre lies along

@@ -46,11 +46,26 @@ KOKKOS_INLINE_FUNCTION double composite_modulus(const PairMaterial& m) {
   return 1.0 / ((1.0 - m.poisson_i * m.poisson_i) / m.youngs_i + (1.0 - m.poisson_j * m.poisson_j) / m.youngs_j);
 }
 
+// The constants of a pair type's contacts (shapes and material), computed once per run, not per contact.
+struct PairConstants {
+  double Ec;         // Eq. 7.8: composite modulus
+  double Rm;         // 1/R_m = 1/R_i + 1/R_j, R the circumscribed radii (Table 7-2 note)
+  double sqrt_Rm;
+  double xi_factor;  // xi_t,max / d_n = mu (2 - nu) / (2 (1 - nu)) (Mindlin-Deresiewicz, Eq. 4.4), nu the mean
+};
+
+KOKKOS_INLINE_FUNCTION PairConstants pair_constants(const PairMaterial& m, double Ri, double Rj) {
+  const double nu = 0.5 * (m.poisson_i + m.poisson_j);
+  const double Rm = Ri * Rj / (Ri + Rj);
+  return {composite_modulus(m), Rm, Kokkos::Experimental::sqrt(Rm), m.mu * (2.0 - nu) / (2.0 * (1.0 - nu))};
+}
+
 // Table 7-2. `tangential_displacement` is the contact's history xi_t along t = z x n (scalar in 2D, so it is
 // projected on the current tangent plane by construction); it is advanced by (v_ij . t) dt, clamped at xi_t,max,
 // and reset to zero when the particles separate or the geometry is not valid.
 KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, const ParticleState2D& j,
-                                                    const ContactGeometry& g, const PairMaterial& m, double dt,
+                                                    const ContactGeometry& g, const PairMaterial& m,
+                                                    const PairConstants& k, double dt,
                                                     double& tangential_displacement) {
   ContactForce2D f{{0.0, 0.0}, 0.0, 0.0, 0.0};
   if (!g.ok() || !(g.depth > 0.0)) {
@@ -60,24 +75,22 @@ KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, co
   const double dn = g.depth;
   const Vec2 n = g.normal;
   const Vec2 t{-n.y, n.x};
-  const double Ec = composite_modulus(m);
-  const double Ri = circumscribed_radius(i.shape), Rj = circumscribed_radius(j.shape);
-  const double Rm = Ri * Rj / (Ri + Rj);  // 1/R_m = 1/R_i + 1/R_j
+  const double Ec = k.Ec;
+  const double Rm = k.Rm;
   const double mij = i.mass * j.mass / (i.mass + j.mass);
   const Vec2 ri = g.point - i.position, rj = g.point - j.position;
   const Vec2 vij = (i.velocity + spin(i.omega, ri)) - (j.velocity + spin(j.omega, rj));
   const double vn = dot(vij, n), vt = dot(vij, t);
 
   // Normal elastic force F_cn = -(4/3) E_c sqrt(R_m) d_n^(3/2) n.
-  const double fcn = 4.0 / 3.0 * Ec * Kokkos::Experimental::sqrt(Rm) * dn * Kokkos::Experimental::sqrt(dn);
+  const double fcn = 4.0 / 3.0 * Ec * k.sqrt_Rm * dn * Kokkos::Experimental::sqrt(dn);
   // Normal damping force F_dn = -gamma_n (8 E_c sqrt(R_m d_n) m_ij)^(1/2) (v_ij . n) n.
   const double fdn = -m.gamma_n * Kokkos::Experimental::sqrt(8.0 * Ec * Kokkos::Experimental::sqrt(Rm * dn) * mij) * vn;
   double fn = -fcn + fdn;  // along n; a repulsive force on i points along -n
   if (fn > 0.0) fn = 0.0;  // no attraction (the damping may not pull the particles together)
 
   // Tangential: xi_t,max = mu (2 - nu)/(2 (1 - nu)) d_n (Mindlin-Deresiewicz, Eq. 4.4), nu the pair's mean.
-  const double nu = 0.5 * (m.poisson_i + m.poisson_j);
-  const double xi_max = m.mu * (2.0 - nu) / (2.0 * (1.0 - nu)) * dn;
+  const double xi_max = k.xi_factor * dn;
   double xi = tangential_displacement + vt * dt;
   double ft = 0.0;
   if (xi_max > 0.0) {
@@ -109,6 +122,14 @@ KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, co
   f.torque_i += -m.mu_r * norm(ri) * fcn * wi_hat;
   f.torque_j += -m.mu_r * norm(rj) * fcn * wj_hat;
   return f;
+}
+
+// The same with the constants computed here (tests, one-off evaluations).
+KOKKOS_INLINE_FUNCTION ContactForce2D contact_force(const ParticleState2D& i, const ParticleState2D& j,
+                                                    const ContactGeometry& g, const PairMaterial& m, double dt,
+                                                    double& tangential_displacement) {
+  return contact_force(i, j, g, m, pair_constants(m, circumscribed_radius(i.shape), circumscribed_radius(j.shape)),
+                       dt, tangential_displacement);
 }
 
 }  // namespace sievelab::superellipse

@@ -39,17 +39,20 @@ struct PairModels {
   double radius[kMaxShapes];  // circumscribed radius (Table 7-2 R_i)
   int use_table[kPairTypes];
   FourierTableView tables[kPairTypes];
+  PairConstants constants[kPairTypes];       // Table 7-2 constants of each pair type
+  PairConstants wall_constants[kMaxShapes];  // and of each shape against a wall (R_wall infinite)
 };
 
 KOKKOS_INLINE_FUNCTION double odd_sign(Vec2 n) { return (n.x > 0.0 || (n.x == 0.0 && n.y > 0.0)) ? 1.0 : -1.0; }
 
-KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagExact, const PairModels&, int, int, const Body& bi,
-                                                     const Body& bj, bool has_warm, double warm_angle) {
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagExact, const PairModels&, int, int, const OrientedBody& bi,
+                                                     const OrientedBody& bj, bool has_warm, double warm_angle) {
   return solve_common_normal(bi, bj, has_warm, warm_angle);
 }
 
-KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTable, const PairModels& m, int ti, int tj, const Body& bi,
-                                                     const Body& bj, bool has_warm, double warm_angle) {
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTable, const PairModels& m, int ti, int tj,
+                                                     const OrientedBody& bi, const OrientedBody& bj, bool has_warm,
+                                                     double warm_angle) {
   const int type = ti + tj;
   if (!m.use_table[type]) return solve_common_normal(bi, bj, has_warm, warm_angle);
   if (type == 1) return table_contact_either_order(m.tables[1], bi, bj, ti == 1);
@@ -81,12 +84,16 @@ struct PairStats {
 
 struct ParticleViews2D {
   VecView x, v, w;  // z components stay 0 for x and v; w holds omega_z in component 2
-  ScalarView theta, mass;
+  ScalarView theta, c, s, mass;  // orientation, its cosine and sine (integrate2d.hpp), mass
   IntView shape;
 };
 
 KOKKOS_INLINE_FUNCTION ParticleState2D load_state(const ParticleViews2D& p, const PairModels& m, int i) {
   return {m.shapes[p.shape(i)], {p.x(i, 0), p.x(i, 1)}, p.theta(i), {p.v(i, 0), p.v(i, 1)}, p.w(i, 2), p.mass(i)};
+}
+
+KOKKOS_INLINE_FUNCTION OrientedBody body_of(const ParticleViews2D& p, const ParticleState2D& st, int i) {
+  return {st.shape, st.position, st.angle, p.c(i), p.s(i)};
 }
 
 // Table 7-2 forces of every listed pair, i < j. `dt` advances the tangential history (0: evaluate only).
@@ -107,7 +114,7 @@ struct PairForce2DKernel {
     auto t = torque.access();
     const ParticleState2D si = load_state(p, models, i);
     const int ti = p.shape(i);
-    const Body bi{si.shape, si.position, si.angle};
+    const OrientedBody bi = body_of(p, si, i);
     for (int s = 0; s < nnum(i); ++s) {
       const int j = neigh(i, s);
       const int tj = p.shape(j);
@@ -122,15 +129,14 @@ struct PairForce2DKernel {
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
           has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
-      const ContactGeometry g = pair_geometry(tag, models, ti, tj, bi, Body{sj.shape, sj.position, sj.angle},
-                                              has_warm, warm);
+      const ContactGeometry g = pair_geometry(tag, models, ti, tj, bi, body_of(p, sj, j), has_warm, warm);
       if (!g.ok()) {
         stats.failures += 1;
         hist(i, s, 2) = 0.0;
         continue;
       }
       double xi_t = has_warm ? hist(i, s, 2) * odd_sign(n_old) : 0.0;
-      const ContactForce2D c = contact_force(si, sj, g, material, dt, xi_t);
+      const ContactForce2D c = contact_force(si, sj, g, material, models.constants[ti + tj], dt, xi_t);
       hist(i, s, 0) = g.normal.x;
       hist(i, s, 1) = g.normal.y;
       hist(i, s, 2) = xi_t * odd_sign(g.normal);
@@ -173,8 +179,8 @@ struct ContactCount2DKernel {
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
           has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
-      const ContactGeometry g = pair_geometry(tag, models, ti, tj, Body{si.shape, si.position, si.angle},
-                                              Body{sj.shape, sj.position, sj.angle}, has_warm, warm);
+      const ContactGeometry g =
+          pair_geometry(tag, models, ti, tj, body_of(p, si, i), body_of(p, sj, j), has_warm, warm);
       if (!g.ok()) {
         ++failures;
         continue;
@@ -210,9 +216,8 @@ KOKKOS_INLINE_FUNCTION void wall_plane(const Walls2D& w, int k, Vec2& inward, do
 // Superellipse-plane contact: the particle's extent towards the wall is its support function h(-m) in the
 // direction -m (ORACLES.md; Eq. 7.7 gives the deepest point), so d_n = h(-m) - (m . x_i - offset); the normal from
 // the particle to the wall is -m and the contact point lies midway between the deepest point and the plane.
-KOKKOS_INLINE_FUNCTION ContactGeometry wall_geometry(const Shape& s, Vec2 x, double angle, Vec2 inward,
+KOKKOS_INLINE_FUNCTION ContactGeometry wall_geometry(const Shape& s, Vec2 x, double c, double sn, Vec2 inward,
                                                      double offset) {
-  const double c = Kokkos::Experimental::cos(angle), sn = Kokkos::Experimental::sin(angle);
   const Vec2 out = -inward;
   const Vec2 body_point = surface_point_from_normal(s, rotate_back(out, c, sn));
   const Vec2 deepest = x + rotate(body_point, c, sn);
@@ -224,6 +229,11 @@ KOKKOS_INLINE_FUNCTION ContactGeometry wall_geometry(const Shape& s, Vec2 x, dou
   g.normal_angle = Kokkos::Experimental::atan2(out.y, out.x);
   g.evaluations = 1;
   return g;
+}
+
+KOKKOS_INLINE_FUNCTION ContactGeometry wall_geometry(const Shape& s, Vec2 x, double angle, Vec2 inward,
+                                                     double offset) {
+  return wall_geometry(s, x, Kokkos::Experimental::cos(angle), Kokkos::Experimental::sin(angle), inward, offset);
 }
 
 // Table 7-2 between a particle and a fixed wall (infinite mass and radius of curvature, so m_ij = m_i and
@@ -250,9 +260,9 @@ struct WallForce2DKernel {
         hist(i, k) = 0.0;
         continue;
       }
-      const ContactGeometry g = wall_geometry(si.shape, si.position, si.angle, m, offset);
+      const ContactGeometry g = wall_geometry(si.shape, si.position, p.c(i), p.s(i), m, offset);
       double xi_t = hist(i, k);
-      const ContactForce2D c = contact_force(si, wall, g, material, dt, xi_t);
+      const ContactForce2D c = contact_force(si, wall, g, material, models.wall_constants[p.shape(i)], dt, xi_t);
       hist(i, k) = xi_t;
       if (!(g.depth > 0.0)) continue;
       const double ratio = g.depth / (2.0 * models.radius[p.shape(i)]);

@@ -10,17 +10,7 @@
 
 namespace sievelab::superellipse {
 
-// Node values interleaved per node, [(theta_index * n + phi_index) * 7 + c] with c = 0..6 for h_max, n0x, n0y,
-// n1x, n1y, c0x, c0y, so that one lookup reads 4 neighbouring nodes instead of 28 scattered values.
-constexpr int kTableComponents = 7;
-
-struct FourierTableView {
-  int n;                // nodes per angle (360 for 1-degree steps); row index theta, column index phi
-  const double* nodes;  // n * n * kTableComponents values
-  double length_scale;  // multiplies h_max: (particle size) / (size the table was built for)
-};
-
-// Cell of (theta, phi) in radians (any range): lower node indices and the fractions of Eq. 7.14.
+// Eq. 7.14 on one full n x n grid X[theta_index * n + phi_index] (any angles, radians): the cell and its fractions.
 struct TableCell {
   int j, k, j1, k1;
   double dt, df;
@@ -43,70 +33,142 @@ KOKKOS_INLINE_FUNCTION double bilinear(const double* X, int n, int stride, const
          c.dt * ((1.0 - c.df) * X[(c.j1 * n + c.k) * stride] + c.df * X[(c.j1 * n + c.k1) * stride]);
 }
 
-// Eq. 7.14 on a single grid X[theta_index * n + phi_index], angles in radians.
 KOKKOS_INLINE_FUNCTION double interpolate_table(const double* X, int n, double theta, double phi) {
   return bilinear(X, n, 1, table_cell(n, theta, phi));
 }
 
+// The table in memory: the node values of Eq. 7.13 on the 1-degree grid, stored once per symmetry class.
+// Every superellipse is symmetric under a half turn and under the mirror in its own x axis, so in the frame of i
+//   theta -> theta + pi (the point reflection of the pair):  same h_max, vectors (n0, n1, c0) reversed;
+//   phi -> phi + pi (j turned half round, the same body):    same h_max and vectors;
+//   (theta, phi) -> (-theta, -phi) (the mirror in i's x axis): same h_max, vectors (x, y) -> (x, -y).
+// The grid rows theta in [0, pi/2] and columns phi in [0, pi) hold everything (an eighth of the 360 x 360 nodes:
+// 0.66 MB per table instead of 7.3 MB, which stays in a CPU's L2 cache). Node (row r, column q) holds
+// [(r * cols + q) * kTableComponents + c], c = 0..4 for h_max, n0x, n0y, n1x, n1y; the onset contact point
+// (c0x, c0y, for table_contact_linearised) has its own array of 2 values per node.
+constexpr int kTableComponents = 5;
+KOKKOS_INLINE_FUNCTION int table_rows(int n) { return n / 4 + 2; }  // theta in [0, pi/2] and one row beyond
+KOKKOS_INLINE_FUNCTION int table_cols(int n) { return n / 2; }      // phi in [0, pi)
+
+struct FourierTableView {
+  int n;                // nodes per full turn of each angle (360 for 1-degree steps), even
+  const double* nodes;  // table_rows(n) * table_cols(n) * kTableComponents values
+  const double* onset;  // table_rows(n) * table_cols(n) * 2 values, or null
+  double length_scale;  // multiplies h_max and c0: (particle size) / (size the table was built for)
+};
+
+// The cell of (theta, phi) after the symmetries: rows j, j + 1, columns k, k1, fractions of Eq. 7.14, and the
+// signs (sx, sy) that take a stored vector to the one at (theta, phi). The maps are isometries of the grid, so
+// interpolating in the reduced cell equals interpolating in the full one.
+struct SymmetricCell {
+  int j, k, k1;
+  double dt, df, sx, sy;
+};
+
+KOKKOS_INLINE_FUNCTION SymmetricCell symmetric_cell(int n, double theta, double phi) {
+  const int half = n / 2;
+  const double to_index = n / detail::two_pi;
+  double t = theta * to_index, f = phi * to_index;
+  const double turns = Kokkos::Experimental::floor(t / half);  // half turns of theta taken off
+  t -= half * turns;
+  SymmetricCell c;
+  c.sy = (static_cast<long>(turns) & 1L) != 0 ? -1.0 : 1.0;
+  c.sx = c.sy;
+  if (t > 0.5 * half) {  // mirror and half turn: (pi - theta, -phi), vectors (x, y) -> (-x, y)
+    t = half - t;
+    f = -f;
+    c.sx = -c.sx;
+  }
+  f -= half * Kokkos::Experimental::floor(f / half);
+  c.j = static_cast<int>(t);
+  c.k = static_cast<int>(f);
+  if (c.k >= half) c.k = half - 1;  // f == half after rounding
+  c.k1 = c.k + 1 == half ? 0 : c.k + 1;
+  c.dt = t - c.j;
+  c.df = f - c.k;
+  return c;
+}
+
+// Eq. 7.14 for the values X[node * stride] of the reduced grid (cols columns).
+KOKKOS_INLINE_FUNCTION double bilinear(const double* X, int cols, int stride, const SymmetricCell& c) {
+  const double* r0 = X + c.j * cols * stride;
+  const double* r1 = r0 + cols * stride;
+  return (1.0 - c.dt) * ((1.0 - c.df) * r0[c.k * stride] + c.df * r0[c.k1 * stride]) +
+         c.dt * ((1.0 - c.df) * r1[c.k * stride] + c.df * r1[c.k1 * stride]);
+}
+
 KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierTableView& tv, double theta,
                                                                   double phi) {
-  const TableCell c = table_cell(tv.n, theta, phi);
-  const int m = kTableComponents;
+  const SymmetricCell c = symmetric_cell(tv.n, theta, phi);
+  const int m = kTableComponents, cols = table_cols(tv.n);
   OverlapParameters r;
   r.status = ContactStatus::converged;
-  r.h_max = tv.length_scale * bilinear(tv.nodes, tv.n, m, c);
-  r.n0 = {bilinear(tv.nodes + 1, tv.n, m, c), bilinear(tv.nodes + 2, tv.n, m, c)};
-  r.n1 = {bilinear(tv.nodes + 3, tv.n, m, c), bilinear(tv.nodes + 4, tv.n, m, c)};
-  r.c0 = {tv.length_scale * bilinear(tv.nodes + 5, tv.n, m, c), tv.length_scale * bilinear(tv.nodes + 6, tv.n, m, c)};
+  r.h_max = tv.length_scale * bilinear(tv.nodes, cols, m, c);
+  r.n0 = {c.sx * bilinear(tv.nodes + 1, cols, m, c), c.sy * bilinear(tv.nodes + 2, cols, m, c)};
+  r.n1 = {c.sx * bilinear(tv.nodes + 3, cols, m, c), c.sy * bilinear(tv.nodes + 4, cols, m, c)};
+  r.c0 = {0.0, 0.0};
+  if (tv.onset)
+    r.c0 = {c.sx * tv.length_scale * bilinear(tv.onset, cols, 2, c),
+            c.sy * tv.length_scale * bilinear(tv.onset + 1, cols, 2, c)};
   return r;
 }
 
 // Contact geometry of bodies i and j from the table of the ordered shape pair (shape of i, shape of j).
 // The normal is interpolated linearly in delta_h between n0 and n1 (n1 beyond 5 %, thesis 7.2.3); P_i and P_j then
 // follow from Eq. 7.7 and d_n = (P_i - P_j).n. Apart (delta_h <= 0), depth is the estimated gap
-// -(L - h_max) n0.u, which is negative.
-KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const Body& i, const Body& j) {
-  const double ci = Kokkos::Experimental::cos(i.angle), si = Kokkos::Experimental::sin(i.angle);
+// -(L - h_max) n0.u, which is negative. normal_angle is left 0 (the DEM keeps the normal itself).
+KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
+                                                     const OrientedBody& j) {
   const Vec2 L = j.position - i.position;
-  const Vec2 Lb = rotate_back(L, ci, si);
+  const Vec2 Lb = rotate_back(L, i.c, i.s);
   const double dist = norm(L);
-  const double theta = Kokkos::Experimental::atan2(Lb.y, Lb.x);
+  const double theta = fast_atan2(Lb.y, Lb.x);
   const OverlapParameters op = table_overlap_parameters(tv, theta, j.angle - i.angle);
   const double dh = (op.h_max - dist) / op.h_max;
   ContactGeometry g;
   g.status = ContactStatus::converged;
   g.evaluations = 1;
+  g.normal_angle = 0.0;
   Vec2 nb;
   if (dh <= 0.0) {
     nb = (1.0 / norm(op.n0)) * op.n0;
-    g.normal = rotate(nb, ci, si);
+    g.normal = rotate(nb, i.c, i.s);
     g.depth = (op.h_max - dist) * dot(nb, (1.0 / dist) * Lb);
     g.point = i.position + ((1.0 / dist) * op.h_max * 0.5) * L;
-    g.normal_angle = Kokkos::Experimental::atan2(g.normal.y, g.normal.x);
     return g;
   }
   const double w = dh < kReferenceOverlapRatio ? dh / kReferenceOverlapRatio : 1.0;
   nb = op.n0 + w * (op.n1 - op.n0);
   nb = (1.0 / norm(nb)) * nb;
-  const Vec2 n = rotate(nb, ci, si);
-  const double cj = Kokkos::Experimental::cos(j.angle), sj = Kokkos::Experimental::sin(j.angle);
-  const Vec2 pi = i.position + rotate(surface_point_from_normal(i.shape, nb), ci, si);
-  const Vec2 pj = j.position + rotate(surface_point_from_normal(j.shape, rotate_back(-n, cj, sj)), cj, sj);
+  const Vec2 n = rotate(nb, i.c, i.s);
+  const Vec2 pi = i.position + rotate(surface_point_from_normal(i.shape, nb), i.c, i.s);
+  const Vec2 pj = j.position + rotate(surface_point_from_normal(j.shape, rotate_back(-n, j.c, j.s)), j.c, j.s);
   g.normal = n;
   g.depth = dot(pi - pj, n);
   g.point = 0.5 * (pi + pj);
-  g.normal_angle = Kokkos::Experimental::atan2(n.y, n.x);
+  return g;
+}
+
+KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const Body& i, const Body& j) {
+  ContactGeometry g = table_contact(tv, oriented(i), oriented(j));
+  g.normal_angle = Kokkos::Experimental::atan2(g.normal.y, g.normal.x);
   return g;
 }
 
 // Binary mixtures (thesis Figure 7-15: three tables, A-A, B-B and A-B): the A-B table is built in the frame of
 // the A particle. When i carries shape B, the table is evaluated with the roles exchanged and the normal reversed,
 // so the result still has its normal from i to j.
-KOKKOS_INLINE_FUNCTION ContactGeometry table_contact_either_order(const FourierTableView& tv, const Body& i,
-                                                                  const Body& j, bool i_has_second_shape) {
+KOKKOS_INLINE_FUNCTION ContactGeometry table_contact_either_order(const FourierTableView& tv, const OrientedBody& i,
+                                                                  const OrientedBody& j, bool i_has_second_shape) {
   if (!i_has_second_shape) return table_contact(tv, i, j);
   ContactGeometry g = table_contact(tv, j, i);
   g.normal = -g.normal;
+  return g;
+}
+
+KOKKOS_INLINE_FUNCTION ContactGeometry table_contact_either_order(const FourierTableView& tv, const Body& i,
+                                                                  const Body& j, bool i_has_second_shape) {
+  ContactGeometry g = table_contact_either_order(tv, oriented(i), oriented(j), i_has_second_shape);
   g.normal_angle = Kokkos::Experimental::atan2(g.normal.y, g.normal.x);
   return g;
 }

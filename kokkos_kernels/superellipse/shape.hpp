@@ -4,6 +4,7 @@
 #include <Kokkos_Macros.hpp>
 #include <Kokkos_MathematicalFunctions.hpp>
 
+#include "kokkos_kernels/superellipse/fast_math.hpp"
 #include "kokkos_kernels/superellipse/vec2.hpp"
 
 namespace sievelab::superellipse {
@@ -54,13 +55,31 @@ KOKKOS_INLINE_FUNCTION Vec2 parametric_normal(const Shape& s, double varphi) {
 // Eq. 7.7 then Eq. 7.5: the surface point whose outward normal is the unit vector n (body frame).
 // With u = |n_x a / eta|, v = |n_y b / eta| and q = eta / (eta - 1), Eq. 7.7 gives cos(varphi) = u^(q/2) / r,
 // sin(varphi) = v^(q/2) / r, r^2 = u^q + v^q, and Eq. 7.5 then x = a cos(varphi)^(2/eta) = a u^(q-1) r^(-2/eta)
-// (likewise y): three powers, no trigonometric call.
+// (likewise y). Since q / eta = q - 1, u^(q-1) r^(-2/eta) = (1 + (v/u)^q)^(-1/eta) exactly: with the ratio
+// k = min(u, v) / max(u, v) <= 1 and t = k^(q-1), the larger component is (1 + t k)^(-1/eta) and the smaller one
+// t times that. No trigonometric call; t is k^2 or sqrt(k) for eta = 1.5 or 3, a power (fast_math.hpp) otherwise;
+// the ellipse (eta = 2) needs one square root.
 KOKKOS_INLINE_FUNCTION Vec2 surface_point_from_normal(const Shape& s, Vec2 n) {
-  const double q = s.eta / (s.eta - 1.0);
-  const double u = Kokkos::Experimental::fabs(n.x * s.a / s.eta), v = Kokkos::Experimental::fabs(n.y * s.b / s.eta);
-  const double A = Kokkos::Experimental::pow(u, q - 1.0), B = Kokkos::Experimental::pow(v, q - 1.0);
-  const double scale = Kokkos::Experimental::pow(A * u + B * v, -1.0 / s.eta);  // (r^2)^(-1/eta)
-  return {s.a * A * scale * detail::sign_of(n.x), s.b * B * scale * detail::sign_of(n.y)};
+  if (s.eta == 2.0) {  // ellipse: (a^2 n_x, b^2 n_y) / |(a n_x, b n_y)|
+    const double u = n.x * s.a, v = n.y * s.b;
+    const double r = 1.0 / Kokkos::Experimental::sqrt(u * u + v * v);
+    return {s.a * u * r, s.b * v * r};
+  }
+  const double u = Kokkos::Experimental::fabs(n.x * s.a), v = Kokkos::Experimental::fabs(n.y * s.b);  // times eta
+  const bool x_major = u >= v;
+  const double big = x_major ? u : v, small = x_major ? v : u;
+  const double k = big > 0.0 ? small / big : 0.0;
+  double t;  // k^(q-1)
+  if (s.eta == 1.5)
+    t = k * k;
+  else if (s.eta == 3.0)
+    t = Kokkos::Experimental::sqrt(k);
+  else
+    t = pow_nonnegative(k, 1.0 / (s.eta - 1.0));
+  const double major = pow_nonnegative(1.0 + t * k, -1.0 / s.eta);
+  const double minor = t * major;
+  return {s.a * (x_major ? major : minor) * detail::sign_of(n.x),
+          s.b * (x_major ? minor : major) * detail::sign_of(n.y)};
 }
 
 // Support function h(n) = max over the shape of p.n, reached at the surface point of normal n.

@@ -110,6 +110,49 @@ TEST_F(ThesisShapeTable, KeptTermsAndNodeErrorsMatchFigures7_6And7_8) {
   EXPECT_LT(e.mean_n1_deg, 2.0);
 }
 
+// The table is kept for one symmetry class only (theta in [0, pi/2], phi in [0, pi): an eighth of the nodes). At
+// any angles, including negative ones, several turns away and the class boundaries, its lookup must equal Eq. 7.14
+// on the full 360 x 360 grids of the truncated series (Eq. 7.13). h_max and n0 have the mirror symmetry to the
+// solver's rounding (within 1e-9). n1 does not quite: at 88 of the 129 600 database nodes (tip against tip, theta
+// and phi near 0), the 5 % overlap has two mirror-image common-normal solutions of equal depth and the solver
+// keeps one of them, so the full grid's series differs from its mirror image by up to 0.004 near there and by less
+// than 2e-4 on average (0.2 and 0.01 degrees, against the table's own mean n1 error of 2 degrees); the reduced
+// table uses the mirror image consistently.
+TEST_F(ThesisShapeTable, SymmetryReducedLookupEqualsFullGrid) {
+  const se::OverlapGrids& full = grids_->values;
+  const se::FourierTableView tv = grids_->view();
+  EXPECT_EQ(grids_->interleaved.size(), std::size_t{92} * 180 * se::kTableComponents);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-20.0, 20.0);
+  const double deg = M_PI / 180.0;
+  std::vector<std::pair<double, double>> angles = {{0, 0},
+                                                   {90 * deg, 0},
+                                                   {90 * deg, 45.5 * deg},
+                                                   {180 * deg, 179.5 * deg},
+                                                   {-90 * deg, -1e-14},
+                                                   {270.25 * deg, 359.9 * deg}};
+  for (int c = 0; c < 4000; ++c) angles.push_back({U(rng), U(rng)});
+  double worst_h_n0 = 0.0, worst_n1 = 0.0, mean_n1 = 0.0;
+  for (const auto& [theta, phi] : angles) {
+    const se::OverlapParameters r = se::table_overlap_parameters(tv, theta, phi);
+    auto full_at = [&](const std::vector<double>& X) { return se::interpolate_table(X.data(), full.n, theta, phi); };
+    worst_h_n0 = std::max({worst_h_n0, std::fabs(r.h_max - full_at(full.h_max)), std::fabs(r.n0.x - full_at(full.n0x)),
+                           std::fabs(r.n0.y - full_at(full.n0y))});
+    const double e1 = std::max(std::fabs(r.n1.x - full_at(full.n1x)), std::fabs(r.n1.y - full_at(full.n1y)));
+    worst_n1 = std::max(worst_n1, e1);
+    mean_n1 += e1 / angles.size();
+  }
+  EXPECT_LT(worst_h_n0, 1e-9);
+  EXPECT_LT(worst_n1, 5e-3);
+  EXPECT_LT(mean_n1, 3e-4);
+  std::printf("reduced table against the full grid: h_max, n0 %.2g; n1 worst %.2g, mean %.2g\n", worst_h_n0,
+              worst_n1, mean_n1);
+  // The onset points (linearised lookup) follow the same symmetries.
+  const se::OverlapParameters r = se::table_overlap_parameters(tv, 2.0, -1.0);
+  EXPECT_NEAR(r.c0.x, se::interpolate_table(full.c0x.data(), full.n, 2.0, -1.0), 1e-9);
+  EXPECT_NEAR(r.c0.y, se::interpolate_table(full.c0y.data(), full.n, 2.0, -1.0), 1e-9);
+}
+
 // Between the nodes the bilinear lookup adds its own error; against fresh exact solves at 1000 random angles the
 // mean h_max error stays below 0.006 D and the mean n1 error below 2.5 degrees (measured 0.0034 D and 2.06 deg;
 // the thesis's 2 degrees is quoted at the nodes).

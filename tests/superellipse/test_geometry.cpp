@@ -1,9 +1,11 @@
 // Superellipse geometry (Eq. 7.1-7.7, 7.17, ORACLES.md) against closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/superellipse/geometry.hpp"
+#include "kokkos_kernels/superellipse/fast_math.hpp"
 #include "kokkos_kernels/superellipse/shape.hpp"
 #include "support_reference.hpp"
 
@@ -109,4 +111,28 @@ TEST(SuperellipseGeometry, CircumscribedRadius) {
     for (int k = 0; k <= 100000; ++k) best = std::max(best, se::polar_radius(s, 0.5 * M_PI * k / 100000));
     EXPECT_NEAR(se::circumscribed_radius(s), best, 1e-8) << "eta " << eta;
   }
+}
+
+// fast_math.hpp: the table lookup's atan2 (Cephes rational form) against the library's over all quadrants, the axes
+// and tiny arguments; x^y = exp2(y log2 x) against pow for the exponents of Eq. 7.7 (relative error about |y log2 x| units in the
+// last place: 2e-14 at x = 1e-12, y = 5).
+TEST(SuperellipseGeometry, FastAtan2AndPowMatchTheLibrary) {
+  double worst = 0.0;
+  for (int a = 0; a < 400; ++a)
+    for (int r = 0; r < 50; ++r) {
+      const double angle = -M_PI + 2 * M_PI * (a + 0.37) / 400, len = std::pow(10.0, -8.0 + 0.3 * r);
+      const double y = len * std::sin(angle), x = len * std::cos(angle);
+      worst = std::max(worst, std::fabs(se::fast_atan2(y, x) - std::atan2(y, x)));
+    }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_EQ(se::fast_atan2(0.0, 1.0), 0.0);
+  EXPECT_NEAR(se::fast_atan2(1.0, 0.0), M_PI / 2, 1e-16);
+  EXPECT_NEAR(se::fast_atan2(-1.0, -1.0), -0.75 * M_PI, 1e-15);
+  EXPECT_EQ(se::fast_atan2(0.0, 0.0), 0.0);
+  for (double eta : {1.2, 1.5, 2.5, 3.0, 10.0})
+    for (double x : {1e-12, 0.01, 0.3, 1.0, 2.0}) {
+      EXPECT_NEAR(se::pow_nonnegative(x, 1.0 / (eta - 1.0)) / std::pow(x, 1.0 / (eta - 1.0)), 1.0, 1e-13);
+      EXPECT_NEAR(se::pow_nonnegative(x, -1.0 / eta) / std::pow(x, -1.0 / eta), 1.0, 1e-13);
+    }
+  EXPECT_EQ(se::pow_nonnegative(0.0, 0.5), 0.0);
 }

@@ -63,7 +63,7 @@ TEST(SuperellipseKernels, SameResultsInsideParallelFor) {
     Kokkos::deep_copy(vj, hj);
     Kokkos::deep_copy(nodes, hn);
   }
-  const se::FourierTableView tv{grids.values.n, nodes.data(), 1.0};
+  const se::FourierTableView tv{grids.values.n, nodes.data(), nullptr, 1.0};
   const se::PairMaterial mat{1e7, 0.29, 1e7, 0.29, 0.3, 0.3, 0.3, 0.005};
   run_contacts(n, vi, vj, tv, mat, depth_exact, depth_table, force_x);
   auto he = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), depth_exact);
