@@ -114,9 +114,14 @@ KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierT
 }
 
 // Contact geometry of bodies i and j from the table of the ordered shape pair (shape of i, shape of j).
-// The normal is interpolated linearly in delta_h between n0 and n1 (n1 beyond 5 %, thesis 7.2.3); P_i and P_j then
-// follow from Eq. 7.7 and d_n = (P_i - P_j).n. Apart (delta_h <= 0), depth is the estimated gap
-// -(L - h_max) n0.u, which is negative. normal_angle is left 0 (the DEM keeps the normal itself).
+// The normal is interpolated linearly in delta_h between n0 and n1 (n1 beyond 5 %, thesis 7.2.3; n0 at and below
+// delta_h = 0); P_i and P_j then follow from Eq. 7.7 and d_n = (P_i - P_j).n, for every pair (delta_h of either
+// sign), so d_n is continuous in the centre distance. The thesis does not say what it does below delta_h = 0; a
+// zero force there (the previous rule here) drops every contact whose true overlap is smaller than the table's
+// h_max error (mean 0.0005-0.004 D, the size of a settled overlap), which made table beds count 0.1-1 contacts
+// per particle fewer than the exact solver (bench/results/superellipse_contact_count_bias.json). (P_i - P_j).n is
+// never below the exact d_n (the exact normal minimises it), so with n0 a separated pair can only be found
+// touching by the normal's second-order error. normal_angle is left 0 (the DEM keeps the normal itself).
 KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
                                                      const OrientedBody& j) {
   const Vec2 L = j.position - i.position;
@@ -124,25 +129,18 @@ KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv,
   const double dist = norm(L);
   const double theta = fast_atan2(Lb.y, Lb.x);
   const OverlapParameters op = table_overlap_parameters(tv, theta, j.angle - i.angle);
-  const double dh = (op.h_max - dist) / op.h_max;
-  ContactGeometry g;
-  g.status = ContactStatus::converged;
-  g.evaluations = 1;
-  g.normal_angle = 0.0;
-  Vec2 nb;
-  if (dh <= 0.0) {
-    nb = (1.0 / norm(op.n0)) * op.n0;
-    g.normal = rotate(nb, i.c, i.s);
-    g.depth = (op.h_max - dist) * dot(nb, (1.0 / dist) * Lb);
-    g.point = i.position + ((1.0 / dist) * op.h_max * 0.5) * L;
-    return g;
-  }
-  const double w = dh < kReferenceOverlapRatio ? dh / kReferenceOverlapRatio : 1.0;
-  nb = op.n0 + w * (op.n1 - op.n0);
+  const double gap = op.h_max - dist;  // delta_h h_max
+  const double gap_n1 = kReferenceOverlapRatio * op.h_max;  // where n1 is reached
+  const double w = gap <= 0.0 ? 0.0 : (gap < gap_n1 ? gap / gap_n1 : 1.0);
+  Vec2 nb = op.n0 + w * (op.n1 - op.n0);
   nb = (1.0 / norm(nb)) * nb;
   const Vec2 n = rotate(nb, i.c, i.s);
   const Vec2 pi = i.position + rotate(surface_point_from_normal(i.shape, nb), i.c, i.s);
   const Vec2 pj = j.position + rotate(surface_point_from_normal(j.shape, rotate_back(-n, j.c, j.s)), j.c, j.s);
+  ContactGeometry g;
+  g.status = ContactStatus::converged;
+  g.evaluations = 1;
+  g.normal_angle = 0.0;
   g.normal = n;
   g.depth = dot(pi - pj, n);
   g.point = 0.5 * (pi + pj);

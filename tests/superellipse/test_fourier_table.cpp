@@ -199,6 +199,36 @@ TEST_F(ThesisShapeTable, WorldFrameContactAgreesWithExactSolver) {
   EXPECT_LT(point_fast / count, 0.04);
 }
 
+// The table's d_n = (P_i - P_j).n with P_i, P_j from Eq. 7.7 is never below the exact d_n (the common normal
+// minimises (P_i - P_j).n over n), on either side of the table's onset (delta_h from -5 % to 10 %), and it is
+// continuous through delta_h = 0: the table cannot lose a contact the exact solver has (the previous rule, zero
+// force for delta_h <= 0, lost those whose overlap was below the table's h_max error).
+TEST_F(ThesisShapeTable, TableDepthBoundsExactDepthAndIsContinuousAtOnset) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const se::FourierTableView tv = grids_->view();
+  int exact_touching = 0, table_touching_too = 0;
+  for (int c = 0; c < 400; ++c) {
+    const double theta = 2 * M_PI * U(rng), phi = 2 * M_PI * U(rng), ai = 2 * M_PI * U(rng);
+    const double h_table = se::table_overlap_parameters(tv, theta, phi).h_max;
+    const double L = (1.05 - 0.15 * U(rng)) * h_table;
+    const se::Vec2 xi{U(rng), U(rng)};
+    const se::Body bi{pair_->i, xi, ai}, bj{pair_->j, xi + L * se::unit_from_angle(theta + ai), ai + phi};
+    const se::ContactGeometry exact = se::solve_common_normal(bi, bj), table = se::table_contact(tv, bi, bj);
+    ASSERT_TRUE(exact.ok());
+    EXPECT_GE(table.depth, exact.depth - 1e-12) << "theta " << theta << " phi " << phi << " L/h " << L / h_table;
+    if (exact.depth > 0.0) ++exact_touching, table_touching_too += table.depth > 0.0;
+    // Continuity at the onset: just inside and just outside the table's h_max.
+    auto at = [&](double f) {
+      return se::table_contact(tv, bi, se::Body{pair_->j, xi + f * h_table * se::unit_from_angle(theta + ai), ai + phi})
+          .depth;
+    };
+    EXPECT_NEAR(at(1.0 - 1e-9), at(1.0 + 1e-9), 1e-8);
+  }
+  EXPECT_GT(exact_touching, 100);
+  EXPECT_EQ(table_touching_too, exact_touching);
+}
+
 // Binary mixture (Figure 7-15 shapes: I eta = 3, alpha = 1; II eta = 1.5, alpha = 3, both of circumscribed
 // radius 1): the I-II table used with i of shape II (roles exchanged) gives the exact solver's depth and normal
 // within the table's error: mean depth error below 0.006 D and mean normal error below 3 degrees (a coarse
