@@ -121,7 +121,12 @@ KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierT
 // h_max error (mean 0.0005-0.004 D, the size of a settled overlap), which made table beds count 0.1-1 contacts
 // per particle fewer than the exact solver (bench/results/superellipse_contact_count_bias.json). (P_i - P_j).n is
 // never below the exact d_n (the exact normal minimises it), so with n0 a separated pair can only be found
-// touching by the normal's second-order error. normal_angle is left 0 (the DEM keeps the normal itself).
+// touching by the normal's second-order error. Pairs farther apart than kTableApartMargin h_max beyond the
+// table's onset skip Eq. 7.7 (d_n is then the gap along n0, negative): the table's h_max error is at most 14 % of
+// h_max over its validated range (0.046 D for eta = 1.5, alpha = 3, where h_max >= D / 3;
+// bench/results/superellipse_table_accuracy.json), so such a pair cannot touch. normal_angle is left 0 (the DEM
+// keeps the normal itself).
+constexpr double kTableApartMargin = 0.2;
 KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
                                                      const OrientedBody& j) {
   const Vec2 L = j.position - i.position;
@@ -130,6 +135,17 @@ KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv,
   const double theta = fast_atan2(Lb.y, Lb.x);
   const OverlapParameters op = table_overlap_parameters(tv, theta, j.angle - i.angle);
   const double gap = op.h_max - dist;  // delta_h h_max
+  ContactGeometry g;
+  g.status = ContactStatus::converged;
+  g.evaluations = 1;
+  g.normal_angle = 0.0;
+  if (gap < -kTableApartMargin * op.h_max) {  // apart beyond any table error: the gap along n0 estimates d_n
+    const Vec2 nb = (1.0 / norm(op.n0)) * op.n0;
+    g.normal = rotate(nb, i.c, i.s);
+    g.depth = gap * dot(nb, (1.0 / dist) * Lb);
+    g.point = i.position + (0.5 * op.h_max / dist) * L;
+    return g;
+  }
   const double gap_n1 = kReferenceOverlapRatio * op.h_max;  // where n1 is reached
   const double w = gap <= 0.0 ? 0.0 : (gap < gap_n1 ? gap / gap_n1 : 1.0);
   Vec2 nb = op.n0 + w * (op.n1 - op.n0);
@@ -137,10 +153,6 @@ KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv,
   const Vec2 n = rotate(nb, i.c, i.s);
   const Vec2 pi = i.position + rotate(surface_point_from_normal(i.shape, nb), i.c, i.s);
   const Vec2 pj = j.position + rotate(surface_point_from_normal(j.shape, rotate_back(-n, j.c, j.s)), j.c, j.s);
-  ContactGeometry g;
-  g.status = ContactStatus::converged;
-  g.evaluations = 1;
-  g.normal_angle = 0.0;
   g.normal = n;
   g.depth = dot(pi - pj, n);
   g.point = 0.5 * (pi + pj);
