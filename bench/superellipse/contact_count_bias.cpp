@@ -1,10 +1,10 @@
-// Why the table counts fewer contacts than the exact solver on the same bed (Figure 7-14, issue 5).
+// Why the table counted fewer contacts than the exact solver on the same bed (Figure 7-14, issue 5).
 // For settled beds (run directories of `sievelab superellipse pack`: summary.json, particles.csv), every pair whose
 // circumscribed circles overlap, with at least one particle centred in the analysed band, is evaluated with the
-// exact common-normal solver (Eq. 7.9) and with the Fourier table (Eq. 7.14 then Eq. 7.7), and classified:
-// a contact for both, for the exact solver only (split by the table's branch: delta_h <= 0, where the table
-// gives no force, or delta_h > 0 with d_n <= 0), or for the table only. Also: the exact depths of the contacts,
-// and the count the table would give if its apart branch used Eq. 7.7 with n0 as well (a continuous d_n).
+// exact common-normal solver (Eq. 7.9) and with the Fourier table (Eq. 7.14 then Eq. 7.7), under the first rule
+// (no force where the table's delta_h <= 0) and under the current one (n0 and Eq. 7.7 there too, a continuous d_n;
+// fourier_table_lookup.hpp), and classified: a contact for both, for the exact solver only (split by the table's
+// branch) or for the table only; with the coordination numbers of the band and the exact depths of the contacts.
 // Usage: superellipse_contact_count_bias OUT.json RUN_DIR...
 #include <algorithm>
 #include <filesystem>
@@ -43,18 +43,6 @@ std::vector<P> read_particles(const std::string& path) {
   return out;
 }
 
-// d_n with the table's normal n0 and Eq. 7.7 (the continuous extension of the thesis's rule below delta_h = 0).
-double depth_along_n0(const se::FourierTableView& tv, const se::Body& i, const se::Body& j) {
-  const double ci = std::cos(i.angle), si = std::sin(i.angle), cj = std::cos(j.angle), sj = std::sin(j.angle);
-  const se::Vec2 Lb = se::rotate_back(j.position - i.position, ci, si);
-  const se::OverlapParameters op = se::table_overlap_parameters(tv, std::atan2(Lb.y, Lb.x), j.angle - i.angle);
-  const se::Vec2 nb = (1.0 / se::norm(op.n0)) * op.n0;
-  const se::Vec2 n = se::rotate(nb, ci, si);
-  const se::Vec2 pi = i.position + se::rotate(se::surface_point_from_normal(i.shape, nb), ci, si);
-  const se::Vec2 pj = j.position + se::rotate(se::surface_point_from_normal(j.shape, se::rotate_back(-n, cj, sj)), cj, sj);
-  return se::dot(pi - pj, n);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,9 +67,9 @@ int main(int argc, char** argv) {
     const se::FourierTableGrids grids = se::evaluate_fourier_table(se::load_or_build_fourier_table(cache, {unit, unit}, lambda));
     const se::FourierTableView tv = grids.view(0.5 * D);
     const std::vector<P> ps = read_particles(dir + "/particles.csv");
-    std::vector<int> c_exact(ps.size()), c_table(ps.size()), c_cont(ps.size());
-    long both = 0, exact_only_apart_branch = 0, exact_only_overlap_branch = 0, table_only = 0, cont_only = 0,
-         exact_only_cont = 0;
+    std::vector<int> c_exact(ps.size()), c_first(ps.size()), c_now(ps.size());
+    long both = 0, exact_only_apart_branch = 0, exact_only_overlap_branch = 0, first_only = 0, now_only = 0,
+         exact_only_now = 0;
     std::vector<double> depths;
     for (std::size_t i = 0; i < ps.size(); ++i)
       for (std::size_t j = i + 1; j < ps.size(); ++j) {
@@ -96,23 +84,24 @@ int main(int argc, char** argv) {
         const se::Vec2 Lb = se::rotate_back({dx, dy}, ct, st);
         const double h = se::table_overlap_parameters(tv, std::atan2(Lb.y, Lb.x), ps[j].theta - ps[i].theta).h_max;
         const bool apart_branch = h <= dist;
-        const bool e = ge.ok() && ge.depth > 0.0, t = gt.depth > 0.0;
-        const bool c = (apart_branch ? depth_along_n0(tv, bi, bj) : gt.depth) > 0.0;
+        const bool e = ge.ok() && ge.depth > 0.0;
+        const bool now = gt.depth > 0.0;            // current rule
+        const bool first = !apart_branch && now;    // first rule: no force for delta_h <= 0
         if (e) c_exact[i]++, c_exact[j]++;
-        if (t) c_table[i]++, c_table[j]++;
-        if (c) c_cont[i]++, c_cont[j]++;
+        if (first) c_first[i]++, c_first[j]++;
+        if (now) c_now[i]++, c_now[j]++;
         if (!in_band) continue;
         if (e) depths.push_back(ge.depth / D);
-        if (e && t) ++both;
-        if (e && !t) (apart_branch ? exact_only_apart_branch : exact_only_overlap_branch)++;
-        if (t && !e) ++table_only;
-        if (c && !e) ++cont_only;
-        if (e && !c) ++exact_only_cont;
+        if (e && first) ++both;
+        if (e && !first) (apart_branch ? exact_only_apart_branch : exact_only_overlap_branch)++;
+        if (first && !e) ++first_only;
+        if (now && !e) ++now_only;
+        if (e && !now) ++exact_only_now;
       }
-    double ne = 0, nt = 0, nc = 0;
+    double ne = 0, nf = 0, nn = 0;
     int in = 0;
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (ps[i].y >= lo && ps[i].y <= hi) ne += c_exact[i], nt += c_table[i], nc += c_cont[i], ++in;
+      if (ps[i].y >= lo && ps[i].y <= hi) ne += c_exact[i], nf += c_first[i], nn += c_now[i], ++in;
     std::sort(depths.begin(), depths.end());
     auto q = [&](double f) { return depths.empty() ? 0.0 : depths[static_cast<std::size_t>(f * (depths.size() - 1))]; };
     rows.push_back({{"run", dir},
@@ -122,14 +111,14 @@ int main(int argc, char** argv) {
                     {"mu", sum["parameters"]["mu"]},
                     {"particles_in_band", in},
                     {"coordination_exact", ne / in},
-                    {"coordination_table", nt / in},
-                    {"coordination_table_continuous_apart_branch", nc / in},
-                    {"pairs_touching_both", both},
-                    {"exact_only_table_apart_branch", exact_only_apart_branch},
-                    {"exact_only_table_overlap_branch", exact_only_overlap_branch},
-                    {"table_only", table_only},
-                    {"continuous_rule_table_only", cont_only},
-                    {"continuous_rule_exact_only", exact_only_cont},
+                    {"coordination_table_first_rule", nf / in},
+                    {"coordination_table_current_rule", nn / in},
+                    {"pairs_touching_exact_and_first_rule", both},
+                    {"exact_only_first_rule_apart_branch", exact_only_apart_branch},
+                    {"exact_only_first_rule_overlap_branch", exact_only_overlap_branch},
+                    {"first_rule_only", first_only},
+                    {"current_rule_only", now_only},
+                    {"exact_only_current_rule", exact_only_now},
                     {"exact_depth_over_D_quartiles", {q(0.25), q(0.5), q(0.75)}}});
     std::cerr << rows.back().dump() << "\n";
   }
