@@ -24,8 +24,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 struct Pair {
-  se::Body i, j;          // this step
-  double previous_angle;  // exact normal angle one step earlier (warm start)
+  se::Body i, j;            // this step
+  se::OrientedBody oi, oj;  // the same with cos, sin of the orientation (as the DEM keeps them per particle)
+  double previous_angle;    // exact normal angle one step earlier (warm start)
 };
 
 // Best of `repeats` timings of f over all pairs, in nanoseconds per contact. `sink` keeps the work observable.
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
           ++failures;
           continue;
         }
-        pairs.push_back({bi, bj, prev.normal_angle});
+        pairs.push_back({bi, bj, se::oriented(bi), se::oriented(bj), prev.normal_angle});
         exact.push_back(now);
       }
 
@@ -102,9 +103,10 @@ int main(int argc, char** argv) {
           ++warm_mismatch;  // a different (local) CN solution
       }
       const double ns_cold = time_per_contact(
-          pairs, [](const Pair& p) { return se::solve_common_normal(p.i, p.j).depth; }, sink);
+          pairs, [](const Pair& p) { return se::solve_common_normal(p.oi, p.oj).depth; }, sink);
       const double ns_warm = time_per_contact(
-          pairs, [](const Pair& p) { return se::solve_common_normal(p.i, p.j, true, p.previous_angle).depth; }, sink);
+          pairs, [](const Pair& p) { return se::solve_common_normal(p.oi, p.oj, true, p.previous_angle).depth; },
+          sink);
       rows.push_back({{"eta", eta},
                       {"alpha", alpha},
                       {"model", "exact_cold"},
@@ -134,7 +136,7 @@ int main(int argc, char** argv) {
         for (int variant = 0; variant < 2; ++variant) {
           const char* name = variant == 0 ? "table" : "table_linearised";
           auto lookup = [&tv, variant](const Pair& p) {
-            return variant == 0 ? se::table_contact(tv, p.i, p.j) : se::table_contact_linearised(tv, p.i, p.j);
+            return variant == 0 ? se::table_contact(tv, p.oi, p.oj) : se::table_contact_linearised(tv, p.i, p.j);
           };
           double depth_err = 0.0, rel_depth_err = 0.0, normal_err = 0.0, normal_max = 0.0, point_err = 0.0;
           for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -184,7 +186,7 @@ int main(int argc, char** argv) {
       {"machine", sievelab::bench::machine_json()},
       {"command", sievelab::bench::command_line(argc, argv)},
       {"pairs_per_shape", npairs},
-      {"build", "Release, one thread, same run for all models"},
+      {"build", "Release, one thread, same run for all models; body frames (cos, sin) given, as in the DEM"},
       {"units", "time in ns per contact (geometry only: d_n, normal, contact point); errors in D and degrees"},
       {"checksum", sink},
       {"rows", rows}};
