@@ -66,20 +66,22 @@ struct SymmetricCell {
 };
 
 KOKKOS_INLINE_FUNCTION SymmetricCell symmetric_cell(int n, double theta, double phi) {
+  constexpr double inv_pi = 0.31830988618379067154;
   const int half = n / 2;
-  const double to_index = n / detail::two_pi;
-  double t = theta * to_index, f = phi * to_index;
-  const double turns = Kokkos::Experimental::floor(t / half);  // half turns of theta taken off
-  t -= half * turns;
+  // Angles in half turns (no division): theta = pi (turns + u), u in [0, 1).
+  double u = theta * inv_pi, v = phi * inv_pi;
+  const double turns = Kokkos::Experimental::floor(u);
+  u -= turns;
   SymmetricCell c;
-  c.sy = (static_cast<long>(turns) & 1L) != 0 ? -1.0 : 1.0;
+  c.sy = (static_cast<long>(turns) & 1L) != 0 ? -1.0 : 1.0;  // theta -> theta + pi: vectors reversed
   c.sx = c.sy;
-  if (t > 0.5 * half) {  // mirror and half turn: (pi - theta, -phi), vectors (x, y) -> (-x, y)
-    t = half - t;
-    f = -f;
+  if (u > 0.5) {  // mirror and half turn: (pi - theta, -phi), vectors (x, y) -> (-x, y)
+    u = 1.0 - u;
+    v = -v;
     c.sx = -c.sx;
   }
-  f -= half * Kokkos::Experimental::floor(f / half);
+  v -= Kokkos::Experimental::floor(v);  // phi -> phi + pi: the same
+  const double t = u * half, f = v * half;
   c.j = static_cast<int>(t);
   c.k = static_cast<int>(f);
   if (c.k >= half) c.k = half - 1;  // f == half after rounding
