@@ -125,15 +125,17 @@ double time_step_rule(const SystemSpec& spec) {
   return dt;
 }
 
-Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec_(spec), opt_(options) {
-  if (spec.particles.empty() && !(opt_.r_max > 0 && (opt_.dt_rule > 0 || opt_.dt > 0)))
+Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : Simulation(SystemSpec(spec), options) {}
+
+Simulation::Simulation(SystemSpec&& spec, const SimOptions& options) : spec_(std::move(spec)), opt_(options) {
+  if (spec_.particles.empty() && !(opt_.r_max > 0 && (opt_.dt_rule > 0 || opt_.dt > 0)))
     throw InputError("the system has no particles (a system filled later needs SimOptions::r_max and dt_rule)");
   if (!(opt_.r_max >= 0) || !(opt_.dt_rule >= 0)) throw InputError("SimOptions r_max and dt_rule must be >= 0");
-  box_ = spec.box;
-  np_ = static_cast<int>(spec.particles.size());
+  box_ = spec_.box;
+  np_ = static_cast<int>(spec_.particles.size());
   next_tag_ = np_;
-  nwalls_ = static_cast<int>(spec.walls.size());
-  dt_rule_ = spec.particles.empty() ? opt_.dt_rule : time_step_rule(spec);
+  nwalls_ = static_cast<int>(spec_.walls.size());
+  dt_rule_ = spec_.particles.empty() ? opt_.dt_rule : time_step_rule(spec_);
   if (opt_.dt_rule > 0) dt_rule_ = std::min(dt_rule_, opt_.dt_rule);
   if (!(opt_.dt >= 0) || !std::isfinite(opt_.dt)) throw InputError("dt = " + num(opt_.dt) + " must be >= 0 (0: the rule)");
   dt_ = opt_.dt > 0 ? opt_.dt : dt_rule_;
@@ -147,7 +149,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   if (opt_.rebuild_join >= 0 && !(opt_.rebuild_join > 0 && opt_.rebuild_join <= 1))
     throw InputError("rebuild_join = " + num(opt_.rebuild_join) + " must be in (0, 1]");
   rebuild_join_ = opt_.rebuild_join < 0 ? kRebuildJoinByDefault : opt_.rebuild_join;
-  for (const auto& p : spec.particles) r_max_ = std::max(r_max_, p.radius);
+  for (const auto& p : spec_.particles) r_max_ = std::max(r_max_, p.radius);
   skin_ = opt_.skin > 0 ? opt_.skin : 0.2 * r_max_;
   if (!(opt_.skin >= 0)) throw InputError("skin = " + num(opt_.skin) + " must be >= 0");
   const double cutoff = 2.0 * r_max_ + skin_;
@@ -155,10 +157,10 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
     if (box_.periodic[a] && box_.length(a) < 2.0 * cutoff)
       throw InputError(std::string("periodic axis ") + "xyz"[a] + " is " + num(box_.length(a)) +
                        " m long; it must be at least two cut-offs (2 x (2 r_max + skin) = " + num(2 * cutoff) + " m)");
-  const int nm = spec.materials.size();
+  const int nm = spec_.materials.size();
   for (int a = 0; a < nm; ++a)
     for (int b = 0; b < nm; ++b) {
-      const PairLaw l = spec.materials.law(a, b);
+      const PairLaw l = spec_.materials.law(a, b);
       friction_ = friction_ || l.mu_s > 0;
       rolling_ = rolling_ || l.mu_r > 0;
     }
@@ -181,7 +183,7 @@ Simulation::Simulation(const SystemSpec& spec, const SimOptions& options) : spec
   }
   upload(spec_);
   update_scenes();
-  spec_.particles.clear();  // the state lives in the Views from here on
+  std::vector<ParticleSpec>().swap(spec_.particles);  // the state lives in the Views from here on (freed, not just cleared)
   flags_ = View<StepFlags>("step_flags");
   flags_host_ = Kokkos::create_mirror_view(flags_);
   rebuild_neighbors();

@@ -100,6 +100,7 @@ double time_step_rule(const SystemSpec& spec);
 class Simulation {
  public:
   Simulation(const SystemSpec& spec, const SimOptions& options = {});
+  Simulation(SystemSpec&& spec, const SimOptions& options = {});  // no copy of the particles kept meanwhile
 
   void step(long n = 1);
   // Adds particles (validated like SystemSpec::add_particle); their tags continue after the last one given.

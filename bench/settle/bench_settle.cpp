@@ -35,10 +35,9 @@ int main(int argc, char** argv) {
     sp.jitter = 0;
     sp.side = sp.spacing * std::max(3.0, std::round(std::cbrt(static_cast<double>(n))));
   }
-  const sievelab::SystemSpec spec = sievelab::settle_scene(sp);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  sievelab::Simulation sim(spec);
+  sievelab::Simulation sim(sievelab::settle_scene(sp));  // the spec moved in: no second copy of the particles
   Kokkos::fence();
   const auto t1 = clock::now();
   const long first = steps - steps / 4;
