@@ -39,6 +39,8 @@ int sweep_command(SweepArgs a) {
     throw InputError("sievelab sweep: a sweep file is required (or --collect-only DIR); see docs/sweeps.md");
   if (a.options.jobs < 0) throw InputError("sievelab sweep: --jobs must be >= 1");
   if (a.options.batch < 0) throw InputError("sievelab sweep: --batch must be >= 1");
+  if (!(a.options.size_spread >= 1)) throw InputError("sievelab sweep: --batch-size-spread must be >= 1");
+  if (a.options.limit < 0) throw InputError("sievelab sweep: --limit must be >= 1");
   a.options.device = build_device();
   return sweep::run_sweep(a.options);
 }
@@ -55,6 +57,10 @@ void add_sweep_command(CLI::App& app) {
                   "child processes at a time (per MPI rank); default: the cores, or 1 on a GPU build");
   cmd->add_option("--batch", a->options.batch,
                   "cases per process, run batched in one world (sievelab batch); default: 256 on a GPU build, 1 otherwise");
+  cmd->add_option("--batch-size-spread", a->options.size_spread,
+                  "let cases that differ only in particle sizes share a batch when their smallest diameters differ by at most "
+                  "this factor (the batch runs at the smallest time step); default 1: only equal sizes");
+  cmd->add_option("--limit", a->options.limit, "run at most this many of the cases still to run (a chunk), then collect");
   cmd->add_flag("--dry-run", a->options.dry_run, "print the cases and check that every case's scene loads; run nothing");
   cmd->add_flag("--retry-failed", a->options.retry_failed, "run the cases that failed in an earlier run again");
   cmd->add_option("--collect-only", a->collect_dir, "rebuild DIR/results.csv and results.h5 from its cases; run nothing");

@@ -185,6 +185,7 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
   if (root) {
     plan = make_plan(m, d, o.retry_failed);
     for (const JobCase& c : plan.todo) encoded.push_back(2 * c.index + (c.resume ? 1 : 0));
+    if (o.limit > 0 && static_cast<int>(encoded.size()) > o.limit) encoded.resize(static_cast<std::size_t>(o.limit));
   }
   ranks.broadcast(encoded);
   std::vector<JobCase> mine;
@@ -198,13 +199,14 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
               << " done, ";
     if (plan.failed) std::cerr << plan.failed << " failed (--retry-failed runs them again), ";
     std::cerr << plan.todo.size() << " to run";
+    if (encoded.size() < plan.todo.size()) std::cerr << ", " << encoded.size() << " of them now (--limit)";
     if (plan.resumed) std::cerr << " (" << plan.resumed << " from their checkpoints)";
     std::cerr << "; " << ro.jobs << (ro.jobs == 1 ? " job" : " jobs");
     if (ranks.size() > 1) std::cerr << " per rank on " << ranks.size() << " ranks";
     std::cerr << "\n";
   }
   const int batch = o.batch > 0 ? o.batch : (o.device == Device::gpu ? 256 : 1);
-  const std::vector<Job> jobs = make_jobs(m, d, mine, ro, batch);
+  const std::vector<Job> jobs = make_jobs(m, d, mine, ro, batch, o.size_spread);
   const bool one = ranks.size() == 1;  // several ranks: each reports its own share
   SweepProgress progress(one ? static_cast<int>(m.cases.size()) : static_cast<int>(mine.size()), one ? plan.done : 0,
                          one ? plan.failed : 0, label, !o.quiet);

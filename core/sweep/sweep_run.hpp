@@ -19,6 +19,8 @@ struct SweepOptions {
   std::string out;
   int jobs = 0;  // 0: the default of the device
   int batch = 0;  // cases per process (core/sweep/batch_jobs.hpp); 0: 256 on a GPU build, 1 otherwise
+  double size_spread = 1;  // > 1: cases differing in particle sizes within this factor share batches
+  int limit = 0;  // > 0: run at most this many of the cases to run (a chunk of a sweep), then collect
   bool dry_run = false;
   bool retry_failed = false;
   bool quiet = false;  // no progress lines (errors and the final line still print)

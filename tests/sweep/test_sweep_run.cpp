@@ -5,6 +5,8 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/io/hdf5_util.hpp"
@@ -241,4 +243,56 @@ TEST(SweepRun, BatchedCasesGiveTheTableOfCasesRunOneByOne) {
     for (const char* key : {"vp", "fraction_passed", "n_passed", "n_removed", "er_cm2_per_s", "kinetic_energy_J"})
       EXPECT_EQ(a.rows[r].at(key), b.rows[r].at(key)) << key << " row " << r;
   }
+}
+
+// Cases that differ only in the fines size share a batch when the sizes are within --batch-size-spread
+// (sorted by size, largest first): 1.9 mm alone (1.9/1.3 = 1.46 > 1.2), 1.3 mm with 1.17 mm (1.11); the
+// shared batch runs at the time step of its smallest fines.
+TEST(SweepRun, NearbySizesShareABatch) {
+  const std::string dir = scratch_dir("size_spread"), file = dir + "/sweep.toml", out = dir + "/out";
+  const std::string body =
+      "[grid]\nwalls.floor.vibration.frequency = [10.0, 15.0]\nclasses.fines.diameter = [0.0019, 0.0013, 0.00117]\n";
+  write_text(file, sweep_text(body));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--batch", "8", "--batch-size-spread", "1.2", "--jobs", "1",
+                          "--quiet"}, dir + "/log"), 0)
+      << read_text(dir + "/log");
+  std::vector<int> lines;
+  for (const auto& e : fs::directory_iterator(out + "/batches")) {
+    if (e.path().extension() != ".cases") continue;
+    std::istringstream in(read_text(e.path().string()));
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) ++n;
+    lines.push_back(n);
+  }
+  std::sort(lines.begin(), lines.end());
+  EXPECT_EQ(lines, (std::vector<int>{2, 4}));
+  const Csv t = read_csv(out + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 6u);
+  std::map<std::string, std::set<std::string>> dt_by_size;
+  for (const auto& r : t.rows) {
+    EXPECT_EQ(r.at("status"), "done");
+    dt_by_size[r.at("param.classes.fines.diameter")].insert(r.at("dt_s"));
+  }
+  ASSERT_EQ(dt_by_size.size(), 3u);
+  for (const auto& [size, dts] : dt_by_size) EXPECT_EQ(dts.size(), 1u) << size;
+  // 1.3 mm ran with 1.17 mm, at its step; 1.9 mm at its own, larger one
+  EXPECT_EQ(*dt_by_size["0.0013"].begin(), *dt_by_size["0.00117"].begin());
+  EXPECT_GT(std::stod(*dt_by_size["0.0019"].begin()), std::stod(*dt_by_size["0.00117"].begin()));
+}
+
+// --limit runs a chunk of the cases still to run (in case order); the next run finishes the rest.
+TEST(SweepRun, LimitRunsAChunkAndTheRerunTheRest) {
+  const std::string dir = scratch_dir("limit"), file = dir + "/sweep.toml", out = dir + "/out";
+  write_text(file, sweep_text("[grid]\nwalls.floor.vibration.frequency = [10.0, 15.0, 20.0]\n"));
+  auto done = [&]() {
+    int n = 0;
+    for (const auto& r : read_csv(out + "/results.csv").rows) n += r.at("status") == "done";
+    return n;
+  };
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--limit", "2", "--quiet"}, dir + "/log1"), 0) << read_text(dir + "/log1");
+  EXPECT_EQ(done(), 2);
+  EXPECT_EQ(read_csv(out + "/results.csv").rows.size(), 3u);
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log2"), 0) << read_text(dir + "/log2");
+  EXPECT_EQ(done(), 3);
 }
