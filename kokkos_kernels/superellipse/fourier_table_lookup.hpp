@@ -124,10 +124,10 @@ KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierT
 // per particle fewer than the exact solver (bench/results/superellipse_contact_count_bias.json). (P_i - P_j).n is
 // never below the exact d_n (the exact normal minimises it), so with n0 a separated pair can only be found
 // touching by the normal's second-order error. Pairs farther apart than kTableApartMargin h_max beyond the
-// table's onset skip Eq. 7.7 (d_n is then the gap along n0, negative): the table's h_max error is at most 14 % of
-// h_max over its validated range (0.046 D for eta = 1.5, alpha = 3, where h_max >= D / 3;
-// bench/results/superellipse_table_accuracy.json), so such a pair cannot touch. normal_angle is left 0 (the DEM
-// keeps the normal itself).
+// table's onset skip Eq. 7.7 (d_n is then the gap along n0, negative): the h_max error of the identical-shape
+// tables of the validated range is at most 14 % of h_max (0.046 D for eta = 1.5, alpha = 3, where h_max >= D / 3;
+// bench/results/superellipse_table_accuracy.json), so such a pair cannot touch (mixture tables were not measured
+// for their worst case). normal_angle is left 0 (the DEM keeps the normal itself).
 constexpr double kTableApartMargin = 0.2;
 KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
                                                      const OrientedBody& j) {
