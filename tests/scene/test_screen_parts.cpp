@@ -61,6 +61,13 @@ TEST(ScreenScene, VariantsLoad) {
   EXPECT_NEAR(b.origin[2], a.origin[2] - a.length * std::sin(a.inclination), 1e-8);
   EXPECT_NO_THROW(load_scene(kScreens + "varied_vibration.toml"));
   EXPECT_NO_THROW(load_scene(kScreens + "single_deck_reduced.toml"));
+  // the choking case of Figure 6-1: circular vibration on the reduced deck, the full Feed-1
+  const SceneSpec choke = load_scene(kScreens + "choking_fig6_1.toml");
+  ASSERT_EQ(choke.decks.size(), 1u);
+  EXPECT_NEAR(choke.decks[0].vibration.phase, 2.0 * std::atan(1.0), 1e-12);  // 90 degrees
+  EXPECT_DOUBLE_EQ(choke.decks[0].vibration.amplitude_along, 0.0015);
+  EXPECT_DOUBLE_EQ(choke.decks[0].vibration.amplitude_normal, 0.0015);
+  EXPECT_DOUBLE_EQ(choke.decks[0].length, 0.2);
 }
 
 TEST(ScreenScene, Errors) {
