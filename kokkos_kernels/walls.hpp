@@ -210,42 +210,54 @@ struct WallForceKernel {
       const int k = scene_walls.walls(e);
       const Wall& wall = walls(k);
       if (!wall.acts_on(si, class_id(i))) continue;
-      double deltas[kMaxWallSlots];
-      Vec3 normals[kMaxWallSlots];
       const Vec3 off = !Moving ? Vec3{0, 0, 0} : motion(k).offset;
-      wall.contacts_displaced(xi, ri, off, deltas, normals);
-      for (int slot = 0; slot < wall.nslots(); ++slot) {
-      const int hs = wall.slot + slot;
-      const double delta = deltas[slot];
-      const Vec3 n = normals[slot];
-      if (delta <= 0.0) {
-        if (Friction && (hist(i, hs, 0) != 0.0 || hist(i, hs, 1) != 0.0 || hist(i, hs, 2) != 0.0))
-          hist(i, hs, 0) = hist(i, hs, 1) = hist(i, hs, 2) = 0.0;
+      if (wall.type != static_cast<int>(WallType::Deck)) {
+        // one slot: the overlap directly, no slot arrays (most walls; the common case of every step)
+        Vec3 n{0, 0, 0};
+        const double delta = wall.overlap_displaced(xi, ri, off, n);
+        slot_contact<Friction, Rolling, Moving>(i, k, wall, wall.slot, delta, n, ri, f, t, touched, max_ratio);
         continue;
       }
-      if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
-      touched = true;
-      const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
-      const Vec3 wi = load(w, i);
-      const PairCoeffs c = coeffs(material(i), wall.material);
-      const Vec3 vw = !Moving ? Vec3{0, 0, 0} : motion(k).velocity;
-      const Vec3 vrel = vi - vw - ri * cross(wi, n);
-      const double vn = dot(vrel, n);
-      const double fn = normal_force(c, ri, mass(i), delta, vn);
-      f = f + fn * n;
-      if (Friction) {
-        Vec3 xs = load(hist, i, hs);
-        const Vec3 ft = tangential_force(c, fn, delta, n, vrel - vn * n, dt, xs);
-        store(hist, i, hs, xs);
-        f = f + ft;
-        t = t - ri * cross(n, ft);
-      }
-      if (Rolling) t = t + rolling_torque(c, ri, fn, w_inv_norm(i) * wi);
-      }
+      double deltas[kMaxWallSlots];
+      Vec3 normals[kMaxWallSlots];
+      wall.contacts_displaced(xi, ri, off, deltas, normals);
+      for (int slot = 0; slot < kMaxWallSlots; ++slot)
+        slot_contact<Friction, Rolling, Moving>(i, k, wall, wall.slot + slot, deltas[slot], normals[slot], ri, f, t, touched,
+                                                max_ratio);
     }
     if (!touched) return;
     add_to(force, i, f);
     add_to(torque, i, t);
+  }
+
+  // The force and torque of one contact slot (history column hs) of wall k on particle i, added to f and t;
+  // a slot out of contact forgets its history.
+  template <bool Friction, bool Rolling, bool Moving>
+  KOKKOS_INLINE_FUNCTION void slot_contact(int i, int k, const Wall& wall, int hs, double delta, Vec3 n, double ri,
+                                           Vec3& f, Vec3& t, bool& touched, double& max_ratio) const {
+    if (delta <= 0.0) {
+      if (Friction && (hist(i, hs, 0) != 0.0 || hist(i, hs, 1) != 0.0 || hist(i, hs, 2) != 0.0))
+        hist(i, hs, 0) = hist(i, hs, 1) = hist(i, hs, 2) = 0.0;
+      return;
+    }
+    if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
+    touched = true;
+    const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
+    const Vec3 wi = load(w, i);
+    const PairCoeffs c = coeffs(material(i), wall.material);
+    const Vec3 vw = !Moving ? Vec3{0, 0, 0} : motion(k).velocity;
+    const Vec3 vrel = vi - vw - ri * cross(wi, n);
+    const double vn = dot(vrel, n);
+    const double fn = normal_force(c, ri, mass(i), delta, vn);
+    f = f + fn * n;
+    if (Friction) {
+      Vec3 xs = load(hist, i, hs);
+      const Vec3 ft = tangential_force(c, fn, delta, n, vrel - vn * n, dt, xs);
+      store(hist, i, hs, xs);
+      f = f + ft;
+      t = t - ri * cross(n, ft);
+    }
+    if (Rolling) t = t + rolling_torque(c, ri, fn, w_inv_norm(i) * wi);
   }
 };
 
