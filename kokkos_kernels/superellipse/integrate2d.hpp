@@ -6,24 +6,14 @@
 // component 2) so that the sphere neighbour-list kernels apply to it.
 #include <Kokkos_Core.hpp>
 
+#include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/types.hpp"
 
 namespace sievelab::superellipse {
 
-// Largest squared displacement since the last neighbour build and the number of non-finite rows.
-struct Monitor2D {
-  double max_disp2;
-  int nonfinite;
-  KOKKOS_INLINE_FUNCTION Monitor2D() : max_disp2(0.0), nonfinite(0) {}
-  KOKKOS_INLINE_FUNCTION void operator+=(const Monitor2D& o) {
-    if (o.max_disp2 > max_disp2) max_disp2 = o.max_disp2;
-    nonfinite += o.nonfinite;
-  }
-  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Monitor2D& o) volatile {
-    if (o.max_disp2 > max_disp2) max_disp2 = o.max_disp2;
-    nonfinite += o.nonfinite;
-  }
-};
+// Largest squared displacement since the last neighbour build and the number of non-finite rows: the sphere
+// integrator's monitor (kokkos_kernels/integrate.hpp).
+using Monitor2D = sievelab::StepMonitor;
 
 // Orientation and its frame: theta, cos(theta), sin(theta).
 struct Frames2D {
