@@ -5,6 +5,7 @@ add_library(sievelab_core STATIC
   simulation.cpp
   simulation_checkpoint.cpp
   simulation_partial_rebuild.cpp
+  simulation_step.cpp
   analysis.cpp
   scenes/settle.cpp
   run/scene_build.cpp
@@ -20,14 +21,16 @@ add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(analyses)
 target_link_libraries(sievelab_core PUBLIC sievelab_kernels sievelab_io sievelab_scene sievelab_analyses PRIVATE sievelab_warnings)
-# CPU builds that run where they are built may use the whole instruction set (AVX2) in the DEM kernels,
-# which are instantiated here. PRIVATE on purpose: Eigen's types change layout with -march (AVX-512
-# alignment), so ml/ and everything linking it must keep the default flags. No contraction into FMA
-# instructions: it depends on the shape of the code around an expression (the kick-drift kernel with the
-# previous step's closing kick fused in rounds differently from the two kernels apart), and the Serial
-# bit-for-bit guarantees (restarts, batched scenes) must hold in a native build as in the default one.
+# CPU builds that run where they are built may use the whole instruction set (AVX2, FMA) in the DEM
+# kernels, which are instantiated here. PRIVATE on purpose: Eigen's types change layout with -march
+# (AVX-512 alignment), so ml/ and everything linking it must keep the default flags. The integrator
+# (simulation_step.cpp) is compiled without contraction into FMA: contraction depends on the shape of the
+# code around an expression (the kick-drift kernel with the previous step's closing kick fused in would
+# round differently from the two kernels apart), and the Serial bit-for-bit guarantees (restarts, batched
+# scenes) must hold in a native build as in the default one. The force kernels keep it (8 % of a step).
 if(SIEVELAB_NATIVE)
-  target_compile_options(sievelab_core PRIVATE -march=native -ffp-contract=off)
+  target_compile_options(sievelab_core PRIVATE -march=native)
+  set_source_files_properties(simulation_step.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 endif()
 
 if(SIEVELAB_ENABLE_SUPERELLIPSE)
