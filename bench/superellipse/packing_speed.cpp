@@ -25,7 +25,6 @@
 #include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
 
 namespace se = sievelab::superellipse;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -35,18 +34,10 @@ struct Pair {
   bool touching;          // exact d_n > 0 now
 };
 
-// Best of `repeats` passes over the pairs, in ns per pair; `sink` keeps the results observable.
+// Best of `repeats` passes over the pairs, in ns per pair.
 template <class F>
 double ns_per_pair(const std::vector<Pair>& pairs, F f, double& sink, int repeats = 7) {
-  double best = 1e300;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
-    double acc = 0.0;
-    for (const Pair& p : pairs) acc += f(p);
-    best = std::min(best, std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / pairs.size());
-    sink += acc;
-  }
-  return best;
+  return sievelab::bench::best_ns_per_item(pairs, f, sink, repeats);
 }
 
 se::PackSpec reduced_spec(double eta, double alpha, const std::string& model, double max_time) {

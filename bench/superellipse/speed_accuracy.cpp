@@ -20,7 +20,6 @@
 #include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
 
 namespace se = sievelab::superellipse;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 struct Pair {
@@ -32,16 +31,7 @@ struct Pair {
 // Best of `repeats` timings of f over all pairs, in nanoseconds per contact. `sink` keeps the work observable.
 template <class F>
 double time_per_contact(const std::vector<Pair>& pairs, F f, double& sink, int repeats = 5) {
-  double best = 1e300;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
-    double acc = 0.0;
-    for (const Pair& p : pairs) acc += f(p);
-    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / pairs.size();
-    best = std::min(best, ns);
-    sink += acc;
-  }
-  return best;
+  return sievelab::bench::best_ns_per_item(pairs, f, sink, repeats);
 }
 }  // namespace
 
