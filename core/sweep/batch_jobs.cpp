@@ -38,13 +38,16 @@ double smallest_diameter(const Manifest& m, const ManifestCase& c) {
   return d;
 }
 
-// Cases of one key (sizes free), largest smallest-diameter first, cut into batches of at most `batch`
-// whose diameters span at most `spread`.
-void size_spread_jobs(const Manifest& m, const SweepDir& d, std::vector<JobCase> group, const RunnerOptions& o,
-                      int batch, double spread, std::vector<Job>& jobs) {
-  std::vector<std::pair<double, JobCase>> by_size;
-  for (const JobCase& c : group) by_size.push_back({smallest_diameter(m, m.cases.at(static_cast<std::size_t>(c.index))), c});
-  std::stable_sort(by_size.begin(), by_size.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+// One key's cases (in index order) cut into jobs of at most `batch`. With spread > 1 (sizes free in the
+// key) they are sorted by smallest diameter, largest first, and also cut where the diameters of a job
+// would span more than `spread`.
+void cut_group(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& group, const RunnerOptions& o,
+               int batch, double spread, std::vector<Job>& jobs) {
+  std::vector<std::pair<double, JobCase>> cases;
+  for (const JobCase& c : group)
+    cases.push_back({spread > 1 ? smallest_diameter(m, m.cases.at(static_cast<std::size_t>(c.index))) : 0.0, c});
+  if (spread > 1)
+    std::stable_sort(cases.begin(), cases.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<JobCase> cur;
   double first = 0;
   auto flush = [&]() {
@@ -52,8 +55,8 @@ void size_spread_jobs(const Manifest& m, const SweepDir& d, std::vector<JobCase>
     else if (cur.size() > 1) jobs.push_back(batch_job(m, d, cur, o));
     cur.clear();
   };
-  for (const auto& [size, c] : by_size) {
-    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || first > spread * size)) flush();
+  for (const auto& [size, c] : cases) {
+    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || (spread > 1 && first > spread * size))) flush();
     if (cur.empty()) first = size;
     cur.push_back(c);
   }
@@ -90,43 +93,18 @@ std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vect
     for (const JobCase& c : todo) jobs.push_back(single_case_job(m, d, c, o));
     return jobs;
   }
-  if (size_spread > 1) {
-    std::map<std::string, std::vector<JobCase>> groups;
-    std::vector<std::string> order;
-    for (const JobCase& c : todo) {
-      if (c.resume) {
-        jobs.push_back(single_case_job(m, d, c, o));
-        continue;
-      }
-      const std::string key = batch_key(m, m.cases.at(static_cast<std::size_t>(c.index)), false);
-      if (groups[key].empty()) order.push_back(key);
-      groups[key].push_back(c);
-    }
-    for (const std::string& key : order) size_spread_jobs(m, d, groups[key], o, batch, size_spread, jobs);
-    return jobs;
-  }
-  std::map<std::string, std::vector<JobCase>> open;  // cases gathered per key, not yet a job
-  std::vector<std::string> order;                    // keys in the order their first case came
+  std::map<std::string, std::vector<JobCase>> groups;  // cases per key, in index order
+  std::vector<std::string> order;                      // keys in the order their first case came
   for (const JobCase& c : todo) {
     if (c.resume) {
       jobs.push_back(single_case_job(m, d, c, o));
       continue;
     }
-    const std::string key = batch_key(m, m.cases.at(static_cast<std::size_t>(c.index)));
-    auto& group = open[key];
-    if (group.empty()) order.push_back(key);
-    group.push_back(c);
-    if (static_cast<int>(group.size()) == batch) {
-      jobs.push_back(batch_job(m, d, group, o));
-      group.clear();
-    }
+    const std::string key = batch_key(m, m.cases.at(static_cast<std::size_t>(c.index)), size_spread <= 1);
+    if (groups[key].empty()) order.push_back(key);
+    groups[key].push_back(c);
   }
-  for (const std::string& key : order) {
-    auto& group = open[key];
-    if (group.size() == 1) jobs.push_back(single_case_job(m, d, group.front(), o));
-    else if (group.size() > 1) jobs.push_back(batch_job(m, d, group, o));
-    group.clear();
-  }
+  for (const std::string& key : order) cut_group(m, d, groups[key], o, batch, size_spread, jobs);
   return jobs;
 }
 
