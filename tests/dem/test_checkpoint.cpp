@@ -136,24 +136,64 @@ TEST(DynamicParticles, WallsAndSinksSelectClasses) {
   EXPECT_NEAR(h.x[0][2], pr.radius, 0.05 * pr.radius);  // resting on the floor (overlap below 5 % of r)
 }
 
+namespace {
+
+// The same insertions and removals at the same steps in every run of the checkpoint tests.
+void run_events(Simulation& sim, long from, long to) {
+  for (long k = from; k < to; k += 500) {
+    sim.step(500);
+    if (k + 500 == 3000) {
+      ParticleSpec q;
+      q.radius = 1e-3;
+      q.x = {0.006, 0.006, 0.045};  // above the falling lattice, thrown up into the sink
+      q.v = {0, 0, 3.0};
+      sim.add_particles({q});
+    }
+    Sink high;
+    high.above = 0.05;
+    sim.apply_sinks({high});
+  }
+}
+
+// Largest difference in position, velocity and angular velocity between two snapshots of the same
+// particles (rows matched by tag).
+std::array<double, 3> max_difference(const HostSnapshot& a, const HostSnapshot& b) {
+  std::map<int, std::size_t> row;
+  for (std::size_t j = 0; j < b.size(); ++j) row[b.tag[j]] = j;
+  std::array<double, 3> d{0, 0, 0};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t j = row.at(a.tag[i]);
+    for (int c = 0; c < 3; ++c) {
+      d[0] = std::max(d[0], std::fabs(a.x[i][c] - b.x[j][c]));
+      d[1] = std::max(d[1], std::fabs(a.v[i][c] - b.v[j][c]));
+      d[2] = std::max(d[2], std::fabs(a.w[i][c] - b.w[j][c]));
+    }
+  }
+  return d;
+}
+
+// The run from step 2000 to 5000 after `change` was applied to the state at step 2000: how far a
+// disturbance at the checkpoint's moment carries by the end.
+template <class Change>
+HostSnapshot run_changed_at_2000(const SystemSpec& spec, Change change) {
+  Simulation sim(spec);
+  run_events(sim, 0, 2000);
+  change(sim);
+  run_events(sim, 2000, 5000);
+  return sim.snapshot();
+}
+
+// Every velocity changed by a few units in the last place: the size of what unordered summation does.
+void nudge_velocities(Simulation& sim) {
+  const HostSnapshot h = sim.snapshot();
+  for (std::size_t i = 0; i < h.size(); ++i)
+    sim.set_velocity(h.tag[i], {h.v[i][0] * (1 + 1e-15), h.v[i][1] * (1 - 1e-15), h.v[i][2] * (1 + 2e-15)});
+}
+
+}  // namespace
+
 TEST(Checkpoint, RestartContinuesExactly) {
   const SystemSpec spec = vibrated_settle(240);
-  auto run_events = [](Simulation& sim, long from, long to) {
-    // the same insertions and removals at the same steps in both runs
-    for (long k = from; k < to; k += 500) {
-      sim.step(500);
-      if (k + 500 == 3000) {
-        ParticleSpec q;
-        q.radius = 1e-3;
-        q.x = {0.006, 0.006, 0.045};  // above the falling lattice, thrown up into the sink
-        q.v = {0, 0, 3.0};
-        sim.add_particles({q});
-      }
-      Sink high;
-      high.above = 0.05;
-      sim.apply_sinks({high});
-    }
-  };
   Simulation ref(spec);
   run_events(ref, 0, 2000);
   ArchiveWriter w;
@@ -170,21 +210,35 @@ TEST(Checkpoint, RestartContinuesExactly) {
   ASSERT_EQ(a.size(), 240u);  // the thrown particle came and went
   EXPECT_EQ(ref.next_tag(), 241);
   ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(a.tag, b.tag);
   EXPECT_EQ(ref.time(), restarted.time());
-  // Serial: bit for bit. Threads and GPUs sum contact forces in a varying order, so runs drift apart by
-  // round-off that the bed amplifies; 1e-9 m (5e-7 of a diameter) bounds it over 3000 steps.
-  const double tol = test::is_serial() ? 0.0 : 1e-9;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(a.x[i][c], b.x[i][c], tol) << "particle " << a.tag[i];
-      EXPECT_NEAR(a.v[i][c], b.v[i][c], tol * 1e3) << "particle " << a.tag[i];
-      EXPECT_NEAR(a.w[i][c], b.w[i][c], tol * 1e6) << "particle " << a.tag[i];
-    }
-  if (test::is_serial()) {
+  if (test::is_serial()) {  // the kernels' summation order is fixed: bit for bit, history and rebuilds too
+    EXPECT_EQ(a.tag, b.tag);
+    EXPECT_EQ(max_difference(a, b), (std::array<double, 3>{0, 0, 0}));
     EXPECT_EQ(pair_history(ref), pair_history(restarted));
     EXPECT_EQ(ref.rebuilds(), restarted.rebuilds());
+    return;
   }
+  // Threads and GPUs sum contact forces in a varying order, and the restarted run re-sorts its particles
+  // at another step, so the two runs part by round-off that the bed amplifies (on an H100: 6e-9 m in
+  // position, 2e-5 m/s, 0.08 rad/s after 3000 steps). The bound is what round-off does to this bed: the
+  // same run with every velocity nudged by 1e-15 at the checkpoint's step (on Serial 1.9e-7 m, 9e-5 m/s,
+  // 0.1 rad/s), with a factor 3 because chaos spreads by run. A lost contact history is 25-90 times that
+  // (LostHistoryIsFarAboveRoundOff), so the bound still catches a restart that drops state.
+  const std::array<double, 3> restart = max_difference(a, b);
+  const std::array<double, 3> roundoff = max_difference(a, run_changed_at_2000(spec, nudge_velocities));
+  const char* what[3] = {"position (m)", "velocity (m/s)", "angular velocity (rad/s)"};
+  for (int q = 0; q < 3; ++q) EXPECT_LE(restart[q], 3.0 * roundoff[q]) << what[q];
+}
+
+// What the tolerance above must tell apart: a restart that forgot the tangential history moves the bed
+// far more than round-off does.
+TEST(Checkpoint, LostHistoryIsFarAboveRoundOff) {
+  const SystemSpec spec = vibrated_settle(240);
+  const HostSnapshot ref = run_changed_at_2000(spec, [](Simulation&) {});
+  const auto roundoff = max_difference(ref, run_changed_at_2000(spec, nudge_velocities));
+  const auto lost = max_difference(ref, run_changed_at_2000(spec, [](Simulation& s) { s.reset_history(); }));
+  const char* what[3] = {"position (m)", "velocity (m/s)", "angular velocity (rad/s)"};
+  for (int q = 0; q < 3; ++q) EXPECT_GT(lost[q], 10.0 * roundoff[q]) << what[q];
 }
 
 TEST(Checkpoint, RejectsAnotherScene) {
@@ -199,3 +253,4 @@ TEST(Checkpoint, RejectsAnotherScene) {
   EXPECT_THROW(b.load_state(ArchiveReader(w.bytes(), "x")), InputError);
   EXPECT_THROW(ArchiveReader("not an archive", "file.ckpt"), InputError);
 }
+
