@@ -4,7 +4,9 @@
 // (dotted.key=value, as --set); blank lines and
 // lines starting with # are skipped. Case k (counting the cases from 0) runs into DIR/case_<k>, an
 // ordinary run directory, or into the directory a token out=PATH on its line names (a sweep places its
-// cases so). A batch stopped by Ctrl-C keeps no checkpoint; run it again.
+// cases so). A batch stopped by Ctrl-C keeps no checkpoint; run it again. A case that fails (its overlap
+// limit, a blow-up) is taken out and its error written to its error.json; the others run on, and the
+// command exits with 1.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 
@@ -92,13 +94,21 @@ int batch(const BatchArgs& a) {
   std::signal(SIGINT, on_batch_interrupt);
   const auto out = run_batch(ptrs, options);
   std::signal(SIGINT, SIG_DFL);
-  if (!out.front().completed) {
-    std::cerr << "sievelab batch: interrupted; a batch keeps no checkpoint: run it again\n";
-    return 130;
+  std::vector<std::size_t> failed;
+  const RunOutcome* done = nullptr;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (!out[k].error.empty()) failed.push_back(k);
+    else if (!out[k].completed) {
+      std::cerr << "sievelab batch: interrupted; a batch keeps no checkpoint: run it again\n";
+      return 130;
+    } else if (!done) done = &out[k];
   }
-  std::cerr << "sievelab batch: " << out.size() << " scenes done in " << out.front().summary["wall_time_s"].get<double>()
-            << " s; results in " << a.out << "/case_*/summary.json\n";
-  return 0;
+  for (const std::size_t k : failed)
+    std::cerr << "sievelab batch: case " << k << " failed (" << options[k].out_dir << "/error.json): " << out[k].error << "\n";
+  std::cerr << "sievelab batch: " << out.size() - failed.size() << " of " << out.size() << " scenes done";
+  if (done) std::cerr << " in " << done->summary["wall_time_s"].get<double>() << " s";
+  std::cerr << "; results in their run directories (" << a.out << "/case_*/summary.json unless out= moved them)\n";
+  return failed.empty() ? 0 : 1;
 }
 
 }  // namespace

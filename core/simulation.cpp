@@ -400,6 +400,7 @@ void Simulation::update_scenes(int top) {
   nscenes_ = top + 1;
   if (!grew) return;
   moved_ = IntView("scene_moved", nscenes_);
+  scene_ratio_ = ScalarView("scene_overlap_ratio", nscenes_);
   // the walls acting on each scene, in index order (shared ones in every scene's list)
   std::vector<int> start(nscenes_ + 1, 0), list;
   for (int s = 0; s < nscenes_; ++s) {
@@ -516,6 +517,9 @@ void Simulation::compute_forces(double history_dt) {
   pk.torque = torque_scatter_;
   pk.box = box_;
   pk.dt = history_dt;
+  pk.scene = s_.scene_id;
+  pk.scene_ratio = scene_ratio_;
+  pk.limit = opt_.max_overlap_ratio;
   reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_, flag_scalar(0));
   Kokkos::Experimental::contribute(s_.force, force_scatter_);
   Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
@@ -539,6 +543,8 @@ void Simulation::compute_forces(double history_dt) {
     wk.hist = s_.wall_hist;
     wk.coeffs = coeffs_;
     wk.dt = history_dt;
+    wk.scene_ratio = scene_ratio_;
+    wk.limit = opt_.max_overlap_ratio;
     if (moving_) compute_wall_motion(walls_, motion_, nwalls_, time_);
     reduce_max_walls(wk, np_, friction_, rolling_, moving_, flag_scalar(1));
     profile_.mark(StepProfile::WallForces);
@@ -563,7 +569,7 @@ void Simulation::check_ratios() {
   // flags_host_ holds what the last force evaluation found (pair, wall; a run without walls leaves 0)
   forces_unchecked_ = false;
   const double r = std::max(flags_host_().ratio[0], flags_host_().ratio[1]);
-  if (r > opt_.max_overlap_ratio) check_overlap(r, forces_step_);
+  if (r > opt_.max_overlap_ratio) fail_scenes(overlap_failures(forces_step_));
 }
 
 void Simulation::check_forces() {
@@ -572,11 +578,28 @@ void Simulation::check_forces() {
   check_ratios();
 }
 
-void Simulation::check_overlap(double max_ratio, long step) const {
-  // Slow path, only when the monitor tripped: find the pair on the host and name it (the state may be one
-  // kick-drift past the forces that tripped it, so the worst pair and the worst wall contact are compared).
-  // Pairs come from the neighbour list, which holds every touching pair of a scene: O(N), and never a
-  // pair of two batched scenes that merely share the space.
+namespace {
+
+// drop(i) = 1 for the rows of the scenes flagged in `scenes`, else 0; returns how many are flagged.
+int mark_rows_of_scenes(const IntView& scene_id, const IntView& scenes, const IntView& drop, int np) {
+  int n = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::mark_rows_of_scenes", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i, int& count) {
+        drop(i) = scenes(scene_id(i));
+        count += drop(i);
+      },
+      n);
+  return n;
+}
+
+}  // namespace
+
+std::vector<RetiredScene> Simulation::overlap_failures(long step) const {
+  // Slow path, only when the monitor tripped: find the worst pair and wall contact of each scene on the
+  // host and name them (the state may be one kick-drift past the forces that tripped it, so pairs and walls
+  // are compared there). Pairs come from the neighbour list, which holds every touching pair of a scene:
+  // O(N), and never a pair of two batched scenes that merely share the space.
   const auto H = Kokkos::HostSpace();
   const auto x = Kokkos::create_mirror_view_and_copy(H, s_.x);
   const auto radius = Kokkos::create_mirror_view_and_copy(H, s_.radius);
@@ -585,50 +608,105 @@ void Simulation::check_overlap(double max_ratio, long step) const {
   const auto cls = Kokkos::create_mirror_view_and_copy(H, s_.class_id);
   const auto neigh = Kokkos::create_mirror_view_and_copy(H, list_.neigh);
   const auto nnum = Kokkos::create_mirror_view_and_copy(H, list_.nnum);
-  std::ostringstream msg;
-  msg << "step " << step << " (t = " << step * dt_ << " s): overlap of " << 100.0 * max_ratio
-      << " % of a diameter exceeds the limit of " << 100.0 * opt_.max_overlap_ratio << " %";
-  double best = 0;
-  int bi = -1, bj = -1;
+  struct Worst {
+    double pair = 0, wall = 0;
+    int i = -1, j = -1, wi = -1, wk = -1;
+  };
+  std::vector<Worst> worst(static_cast<std::size_t>(nscenes_));
   for (int i = 0; i < np_; ++i)
     for (int s = 0; s < nnum(i); ++s) {
       const int j = neigh(i, s);
       Vec3 d = box_.min_image_any({x(i, 0) - x(j, 0), x(i, 1) - x(j, 1), x(i, 2) - x(j, 2)});
-      const double delta = radius(i) + radius(j) - norm(d);
-      const double ratio = delta / (2.0 * std::min(radius(i), radius(j)));
-      if (ratio > best) best = ratio, bi = i, bj = j;
+      const double ratio = (radius(i) + radius(j) - norm(d)) / (2.0 * std::min(radius(i), radius(j)));
+      Worst& w = worst[scene(i)];
+      if (ratio > w.pair) w.pair = ratio, w.i = i, w.j = j;
     }
-  double best_wall = 0;
-  int wi = -1, wk = -1;
   for (int i = 0; i < np_; ++i)
     for (int k = 0; k < nwalls_; ++k) {
       Vec3 n;
       if (!spec_.walls[k].acts_on(scene(i), cls(i))) continue;
-      const double delta = spec_.walls[k].max_overlap({x(i, 0), x(i, 1), x(i, 2)}, radius(i), time_, n);
-      if (delta / (2.0 * radius(i)) > best_wall) best_wall = delta / (2.0 * radius(i)), wi = i, wk = k;
+      const double ratio = spec_.walls[k].max_overlap({x(i, 0), x(i, 1), x(i, 2)}, radius(i), time_, n) / (2.0 * radius(i));
+      Worst& w = worst[scene(i)];
+      if (ratio > w.wall) w.wall = ratio, w.wi = i, w.wk = k;
     }
-  if (bi >= 0 && best >= best_wall)
-    msg << " between particles " << tag(bi) << " and " << tag(bj);
-  else
-    msg << " between particle " << (wi >= 0 ? tag(wi) : -1) << " and wall " << wk;
-  msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
-  throw SimulationError(msg.str());
+  // which scenes failed, and by how much, the force kernels said at `step` (scene_ratio_); the contacts
+  // named are the worst ones now, when they still overlap
+  std::vector<double> ratio(static_cast<std::size_t>(nscenes_));
+  {
+    const auto h = Kokkos::create_mirror_view_and_copy(H, scene_ratio_);  // on the host: the view itself
+    for (int s = 0; s < nscenes_; ++s) ratio[s] = h(s);
+  }
+  Kokkos::deep_copy(scene_ratio_, 0.0);
+  std::vector<RetiredScene> out;
+  for (int s = 0; s < nscenes_; ++s) {
+    const Worst& w = worst[s];
+    if (!(ratio[s] > opt_.max_overlap_ratio)) continue;
+    std::ostringstream msg;
+    msg << "step " << step << " (t = " << step * dt_ << " s): overlap of " << 100.0 * ratio[s]
+        << " % of a diameter exceeds the limit of " << 100.0 * opt_.max_overlap_ratio << " %";
+    if (w.i >= 0 && w.pair >= w.wall)
+      msg << " between particles " << tag(w.i) << " and " << tag(w.j);
+    else if (w.wi >= 0)
+      msg << " between particle " << tag(w.wi) << " and wall " << w.wk;
+    msg << "; the time step (dt = " << dt_ << " s, rule " << dt_rule_ << " s) is too large or the input is wrong";
+    out.push_back({s, step, step * dt_, msg.str()});
+  }
+  if (out.empty())  // the monitor tripped on a ratio no scene holds (not a number): stop the world
+    throw SimulationError("step " + std::to_string(step) + ": the overlap monitor read " +
+                          format_number(std::max(flags_host_().ratio[0], flags_host_().ratio[1])) +
+                          " and no scene holds it; the run is broken");
+  return out;
 }
 
-void Simulation::report_nonfinite() const {
+std::vector<RetiredScene> Simulation::nonfinite_failures() const {
   const HostSnapshot h = snapshot();
-  std::ostringstream msg;
-  msg << "step " << steps_ + 1 << ": non-finite position or velocity for particle(s)";
-  int shown = 0;
-  for (int i = 0; i < np_ && shown < 10; ++i)
+  std::vector<std::vector<int>> bad(static_cast<std::size_t>(nscenes_));
+  for (std::size_t i = 0; i < h.size(); ++i)
     for (int a = 0; a < 3; ++a)
       if (!std::isfinite(h.x[i][a]) || !std::isfinite(h.v[i][a]) || std::fabs(h.x[i][a]) > 1e30) {
-        msg << " " << h.tag[i];
-        ++shown;
+        bad[h.scene_id[i]].push_back(h.tag[i]);
         break;
       }
-  msg << "; the run blew up (check dt = " << dt_ << " s against the rule " << dt_rule_ << " s)";
-  throw SimulationError(msg.str());
+  std::vector<RetiredScene> out;
+  for (int s = 0; s < nscenes_; ++s) {
+    if (bad[s].empty()) continue;
+    std::ostringstream msg;
+    msg << "step " << steps_ + 1 << ": non-finite position or velocity for particle(s)";
+    for (std::size_t k = 0; k < std::min<std::size_t>(bad[s].size(), 10); ++k) msg << " " << bad[s][k];
+    msg << "; the run blew up (check dt = " << dt_ << " s against the rule " << dt_rule_ << " s)";
+    out.push_back({s, steps_ + 1, (steps_ + 1) * dt_, msg.str()});
+  }
+  return out;  // empty when the non-finite rows were a scene retired in this step already
+}
+
+void Simulation::fail_scenes(std::vector<RetiredScene> failures) {
+  if (failures.empty()) return;
+  std::vector<char> live(static_cast<std::size_t>(nscenes_), 1);  // the scenes still running after these fail
+  for (const RetiredScene& f : retired_) live[f.scene] = 0;
+  for (const RetiredScene& f : failures) live[f.scene] = 0;
+  const bool others_run = std::find(live.begin(), live.end(), 1) != live.end();
+  if (!opt_.retire_failed_scenes || nscenes_ == 1 || !others_run) {
+    const RetiredScene& f = failures.front();
+    throw SimulationError(nscenes_ > 1 ? "scene " + std::to_string(f.scene) + " of the batch: " + f.reason : f.reason);
+  }
+  // every row of the failed scenes goes; the others keep theirs, in order, with their lists and forces
+  IntView drop("retired_rows", np_);
+  const IntView failed("failed_scenes", nscenes_);
+  auto hf = Kokkos::create_mirror_view(failed);
+  Kokkos::deep_copy(hf, 0);
+  for (const RetiredScene& f : failures) hf(f.scene) = 1;
+  Kokkos::deep_copy(failed, hf);
+  const int ndrop = mark_rows_of_scenes(s_.scene_id, failed, drop, np_);
+  std::vector<int> rebuild(hf.data(), hf.data() + nscenes_);
+  rebuild_scenes(drop, ndrop, rebuild);
+  // a retired scene has nothing left to rebuild: its displacement flag must not ask for it this step
+  auto hm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), moved_);
+  for (const RetiredScene& f : failures) hm(f.scene) = 0;
+  Kokkos::deep_copy(moved_, hm);
+  for (RetiredScene& f : failures) {
+    if (opt_.warn) std::cerr << "sievelab: scene " << f.scene << " of the batch failed and was taken out: " << f.reason << "\n";
+    retired_.push_back(std::move(f));
+  }
 }
 
 std::vector<int> Simulation::rows_by_tag() const {

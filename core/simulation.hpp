@@ -35,6 +35,20 @@ struct SimOptions {
   // as alone on Serial); −1: the backend's choice (0.5 on GPUs, where a rebuild's cost is mostly fixed
   // latency; 1 on the host, where it is proportional to the rows rebuilt).
   double rebuild_join = -1;
+  // Batched worlds: a scene that fails (an overlap past max_overlap_ratio, a non-finite state) is taken out
+  // of the world, its particles removed and its failure kept in retired_scenes(), and the other scenes run
+  // on as they would have (they never interact with it). Off, or when every scene still running fails at
+  // once, or in a world of one scene, the failure throws SimulationError as before.
+  bool retire_failed_scenes = false;
+};
+
+// A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have
+// stopped the world with (tags in it are the world's).
+struct RetiredScene {
+  int scene = 0;
+  long step = 0;
+  double time = 0;
+  std::string reason;
 };
 
 // A region that removes the particles entering it: coordinate `axis` below `below` or above `above`, for
@@ -132,6 +146,7 @@ class Simulation {
   int scenes() const { return nscenes_; }
   long rebuilds() const { return rebuilds_; }
   long partial_rebuilds() const { return partial_rebuilds_; }  // of them, those of some scenes' rows only
+  const std::vector<RetiredScene>& retired_scenes() const { return retired_; }  // in the order they failed
   const Box& box() const { return box_; }
   const ParticleState& state() const { return s_; }
   const NeighborList& neighbors() const { return list_; }
@@ -172,12 +187,16 @@ class Simulation {
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
-  void check_overlap(double max_ratio, long step) const;
+  // The failing scenes' errors: each scene whose worst contact exceeds the overlap limit (or, when none
+  // does any more, the scene of the worst contact), or that holds a non-finite state.
+  std::vector<RetiredScene> overlap_failures(long step) const;
+  std::vector<RetiredScene> nonfinite_failures() const;
+  void fail_scenes(std::vector<RetiredScene> failures);  // retires them, or throws the first
   void check_ratios();  // the overlap limit, against the ratios in flags_host_
   void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
   DeviceScalar flag_scalar(int k) const;
   void bind_scatter();  // (re)makes the scatter views when the force arrays changed  // flags_.ratio[k] as a device scalar (a reduction's result)
-  void report_nonfinite() const;
+
 
   SystemSpec spec_;
   SimOptions opt_;
@@ -203,6 +222,7 @@ class Simulation {
   View<WallMotion*> motion_;
   SceneWalls scene_walls_;
   IntView moved_;  // per scene: some particle moved more than rebuild_join × skin/2 since its build
+  ScalarView scene_ratio_;  // per scene: the largest overlap ratio past the limit the force kernels saw (else 0)
   double rebuild_join_ = 1;
   ScatterVec force_scatter_, torque_scatter_;
   const double* scatter_bound_to_ = nullptr;  // s_.force.data() and rows the scatter views were made for
@@ -212,6 +232,7 @@ class Simulation {
   View<StepFlags>::HostMirror flags_host_;
   long forces_step_ = 0;          // the step whose forces the ratios in flags_ are from
   bool forces_unchecked_ = false;  // those ratios are not checked yet
+  std::vector<RetiredScene> retired_;
 };
 
 }  // namespace sievelab

@@ -30,7 +30,7 @@ void Simulation::step(long n) {
     Kokkos::deep_copy(flags_host_, flags_);
     if (forces_unchecked_) check_ratios();
     const StepMonitor mon = flags_host_().mon;
-    if (mon.nonfinite > 0) report_nonfinite();
+    if (mon.nonfinite > 0) fail_scenes(nonfinite_failures());  // retires the scenes or throws
     profile_.mark(StepProfile::KickDrift);
     time_ += dt_;
     ++steps_;

@@ -28,6 +28,11 @@ struct PairForceKernel {
   ScatterVec force, torque;
   Box box;
   double dt = 0;
+  // Overlaps past `limit` (of the smaller diameter) also raise their scene's entry of scene_ratio (a
+  // batched world takes out only the scenes that failed); the branch is taken only then.
+  IntView scene;
+  ScalarView scene_ratio;
+  double limit = 1e300;
 
   // Reduces the largest overlap relative to the smaller diameter (stability monitor).
   template <bool Friction, bool Rolling>
@@ -59,6 +64,7 @@ struct PairForceKernel {
       const double delta = rsum - dist;
       const double dmin = 2.0 * (ri < rj ? ri : rj);
       if (delta > max_ratio * dmin) max_ratio = delta / dmin;
+      if (delta > limit * dmin) Kokkos::atomic_fetch_max(&scene_ratio(scene(i)), delta / dmin);
       const double mj = mass(j);
       const double inv = 1.0 / (rsum * (mi + mj));  // one division for both reduced quantities
       const double r_eff = ri * rj * (mi + mj) * inv;

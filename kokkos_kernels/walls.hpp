@@ -197,6 +197,8 @@ struct WallForceKernel {
   HistoryView hist;  // (particle, wall slot)
   View<PairCoeffs**> coeffs;  // (particle material, wall material)
   double dt = 0;
+  ScalarView scene_ratio;  // as in PairForceKernel: raised by overlaps past `limit`
+  double limit = 1e300;
 
   template <bool Friction, bool Rolling, bool Moving>
   KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int i,
@@ -241,6 +243,7 @@ struct WallForceKernel {
       return;
     }
     if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
+    if (delta > limit * 2.0 * ri) Kokkos::atomic_fetch_max(&scene_ratio(scene(i)), delta / (2.0 * ri));
     touched = true;
     const Vec3 vi = load(v, i);  // loaded only for particles that touch a wall
     const Vec3 wi = load(w, i);

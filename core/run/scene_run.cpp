@@ -142,6 +142,18 @@ const WallSpec* bed_vibration(const SceneSpec& s) {
   return nullptr;
 }
 
+// error.json of a run that failed: a sweep over thousands of runs needs to know which failed and why.
+void write_error(const RunPaths& paths, const std::string& kind, const std::string& message, const SceneSpec& scene,
+                 const RunOptions& opt, int nscenes) {
+  nlohmann::json j;
+  j["error"] = message;
+  j["kind"] = kind;
+  j["scene"] = scene.name;
+  j["scene_file"] = opt.scene_source;
+  if (nscenes > 1) j["batch_scenes"] = nscenes;
+  write_file_atomic(paths.error(), j.dump(2) + "\n");
+}
+
 // One scene's part of a run: its trackers, feeders, insertions, time series and run directory, on a
 // world it may share with other scenes (batch_world.hpp). `view` is the scene's particles as they are
 // during a tick (local tags), kept current through sinks and additions.
@@ -160,6 +172,7 @@ struct SceneDriver {
   DriverState st;
   SceneTags tags;
   HostSnapshot view;
+  std::string failed;  // why the world took this scene out (RetiredScene); empty while it runs
 
   SceneDriver(const SceneSpec& s, const RunOptions& o, int k, const BatchWorld& w, long tick, double dt)
       : scene(s), opt(o), paths{o.out_dir}, index(k), built(w.built[k]), material_offset(w.material_offset[k]),
@@ -184,6 +197,7 @@ struct SceneDriver {
   // and tells the trackers (local tags) as a run of the scene alone would.
   void insertions_due(long step, double t, int& next_global, std::vector<ParticleSpec>& pending, const Box& box,
                       const MaterialTable& materials) {
+    if (!failed.empty()) return;
     auto queue = [&](std::vector<ParticleSpec> ps) {
       const int first_local = tags.next_local();
       for (auto& p : ps) {
@@ -213,7 +227,15 @@ struct SceneDriver {
     }
   }
 
+  // Taken out of the batch: error.json says when and why; the rest of the batch runs on.
+  void retire(const RetiredScene& r, int nscenes) {
+    failed = "taken out of its batch of " + std::to_string(nscenes) + " scenes: " + r.reason +
+             " (particle tags are the batch world's)";
+    write_error(paths, "simulation", failed, scene, opt, nscenes);
+  }
+
   void on_sample(double t) {
+    if (!failed.empty()) return;
     if (perc && perc->released()) perc->on_sample(view, t);
     if (screen) screen->on_sample(view, t);
   }
@@ -320,7 +342,9 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
   const auto t_start = Clock::now();
   const bool alone = scenes.size() == 1;
   const SceneSpec& first = *scenes.front();
-  Simulation sim(world.system, world.options);
+  SimOptions sim_options = world.options;
+  sim_options.retire_failed_scenes = !alone;  // one scene that blows up must not stop a batch
+  Simulation sim(world.system, sim_options);
   const double dt = sim.dt();
   const long total = static_cast<long>(std::ceil(first.duration / dt - 1e-9));
   const long tick = std::max(1L, std::lround(first.outputs.observer_interval / dt));
@@ -395,11 +419,16 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
   Progress progress(total * dt, progress_on, sim.time());
   auto last_checkpoint = Clock::now();
   const long steps_at_start = sim.steps();
+  std::size_t retired_seen = 0;  // of sim.retired_scenes(), those the drivers were told of
   while (sim.steps() < total) {
     const long n = std::min(tick - sim.steps() % tick, total - sim.steps());
     for (SceneDriver& d : drivers) d.st.particle_steps += static_cast<double>(n) * d.view.size();
     world_particle_steps += static_cast<double>(n) * sim.size();
     sim.step(n);
+    for (; retired_seen < sim.retired_scenes().size(); ++retired_seen) {
+      const RetiredScene& r = sim.retired_scenes()[retired_seen];
+      drivers[r.scene].retire(r, static_cast<int>(drivers.size()));
+    }
     if (sim.steps() % tick != 0 && sim.steps() != total) continue;
     const double t = sim.time();
     refresh_views();
@@ -412,6 +441,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     for (SceneDriver& d : drivers) d.on_removed(removed, t);
     add_due();
     for (SceneDriver& d : drivers) {
+      if (!d.failed.empty()) continue;
       d.st.series.push_back({t, static_cast<int>(d.view.size()), kinetic_energy(d.view),
                              static_cast<long>(d.st.removed.size()), d.perc ? d.perc->passed() : 0});
       const long snap_ticks =
@@ -444,31 +474,24 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
   if (sim.profile().on() && progress_on) std::cerr << "sievelab run: time by phase\n" << sim.profile().table();
   std::vector<RunOutcome> outcomes;
   for (SceneDriver& d : drivers) {
+    RunOutcome out;
+    out.steps = sim.steps();
+    out.time = sim.time();
+    if (!d.failed.empty()) {
+      out.error = d.failed;
+      outcomes.push_back(out);
+      continue;
+    }
     d.snapshot(sim);
     d.write_series_files();
     const double wall = d.st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
-    RunOutcome out;
     out.completed = true;
     out.summary = d.summary(sim, wall, world_particle_steps, static_cast<int>(drivers.size()));
-    out.steps = sim.steps();
-    out.time = sim.time();
     write_file_atomic(d.paths.summary(), out.summary.dump(2) + "\n");
     fs::remove(d.paths.checkpoint());
     outcomes.push_back(out);
   }
   return outcomes;
-}
-
-void write_error(const RunPaths& paths, const std::exception& e, const SceneSpec& scene, const RunOptions& opt,
-                 int nscenes) {
-  // a sweep over thousands of runs needs to know which failed and why
-  nlohmann::json j;
-  j["error"] = e.what();
-  j["kind"] = dynamic_cast<const InputError*>(&e) ? "input" : "simulation";
-  j["scene"] = scene.name;
-  j["scene_file"] = opt.scene_source;
-  if (nscenes > 1) j["batch_scenes"] = nscenes;  // the error may be another scene's of the batch
-  write_file_atomic(paths.error(), j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -492,8 +515,10 @@ std::vector<RunOutcome> run_batch(const std::vector<const SceneSpec*>& scenes, c
     for (const auto& o : options) progress = progress || o.progress;
     return run_world(scenes, options, world, progress);
   } catch (const std::exception& e) {
+    // the error may be another scene's of the batch (SimulationError names it)
+    const std::string kind = dynamic_cast<const InputError*>(&e) ? "input" : "simulation";
     for (std::size_t k = 0; k < scenes.size(); ++k)
-      write_error(RunPaths{options[k].out_dir}, e, *scenes[k], options[k], static_cast<int>(scenes.size()));
+      write_error(RunPaths{options[k].out_dir}, kind, e.what(), *scenes[k], options[k], static_cast<int>(scenes.size()));
     throw;
   }
 }

@@ -24,6 +24,7 @@ struct RunOptions {
 struct RunOutcome {
   bool completed = false;
   nlohmann::json summary;  // when completed
+  std::string error;       // a batched scene that failed and was taken out of its batch (also its error.json)
   long steps = 0;
   double time = 0;
 };

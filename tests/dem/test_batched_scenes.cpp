@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "core/errors.hpp"
 #include "core/scenes/settle.hpp"
 #include "core/simulation.hpp"
 #include "tests/common/backend.hpp"
@@ -47,6 +48,8 @@ struct SceneARun {
   long rebuilds = 0;
   long partial = 0;      // of them, rebuilds of some scenes' rows only (core/simulation_partial_rebuild.cpp)
   long contacts = 0;     // particle–particle contacts of scene A at the end (alone)
+  std::vector<RetiredScene> retired;  // scenes the world took out
+  int left_in_c = 0;                  // particles of scene C at the end
 };
 
 // Scene A (jitter 0.1 mm, A = 0.5 mm at 40 Hz) alone, for `steps` steps, spheres added at steps / 2.
@@ -60,12 +63,20 @@ SceneARun alone(long steps) {
   sim.contact_counts(pc, wc);
   long contacts = 0;
   for (int c : pc) contacts += c;
-  return {sim.snapshot(), sim.rebuilds(), sim.partial_rebuilds(), contacts / 2};
+  SceneARun out;
+  out.scene_a = sim.snapshot();
+  out.rebuilds = sim.rebuilds();
+  out.partial = sim.partial_rebuilds();
+  out.contacts = contacts / 2;
+  return out;
 }
 
 // The world: B (scene 0), A (scene 1), C (scene 2), overlapping in space; B and C shaken harder; at
-// steps / 2, C gets spheres, then A gets its own, and a sink takes C's new spheres one step later.
-SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join = 1.0) {
+// steps / 2, C gets spheres, then A gets its own, and a sink takes C's new spheres one step later. With
+// `projectile`, C also gets a sphere shot into its bed at 300 m/s (2 mm a step), which C cannot survive:
+// the overlap limit trips a few steps later.
+SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join = 1.0, bool projectile = false,
+                  bool retire = true) {
   SystemSpec world = one_scene(1e-4, 0, 0);  // box and materials; particles and walls replaced below
   world.particles.clear();
   world.walls.clear();
@@ -83,10 +94,19 @@ SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join =
   SimOptions opt;
   opt.keep_spare_buffers = keep_spare_buffers;
   opt.rebuild_join = rebuild_join;
+  opt.retire_failed_scenes = retire;
+  opt.warn = false;
   Simulation sim(world, opt);
   EXPECT_EQ(sim.scenes(), 3);
   sim.step(steps / 2);
-  sim.add_particles(late_spheres(2, 0.001));
+  std::vector<ParticleSpec> to_c = late_spheres(2, 0.001);
+  if (projectile) {
+    ParticleSpec p = to_c.front();
+    p.x = {0.006, 0.006, 0.054};  // below the sink, 6 mm above the lattice's top
+    p.v = {0.0, 0.0, -300.0};
+    to_c.push_back(p);
+  }
+  sim.add_particles(to_c);
   const int first_a = sim.add_particles(late_spheres(1, 0.0));
   sim.step(1);
   Sink sink;
@@ -101,7 +121,9 @@ SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join =
   SceneARun out;
   out.rebuilds = sim.rebuilds();
   out.partial = sim.partial_rebuilds();
+  out.retired = sim.retired_scenes();
   for (std::size_t i = 0; i < h.size(); ++i) {
+    out.left_in_c += h.scene_id[i] == 2;
     if (h.scene_id[i] != 1) continue;
     const int t = h.tag[i];
     out.scene_a.x.push_back(h.x[i]);
@@ -196,4 +218,37 @@ TEST(BatchedScenes, JoinedRebuildsAreFewerAndChangeOnlyRoundOff) {
   EXPECT_GT(a.rebuilds, 2);
   EXPECT_LT(joined.rebuilds, own.rebuilds);
   EXPECT_LT(worst, 1e-7);
+}
+
+// A scene that fails in a batch (C, hit by a sphere at 300 m/s: an overlap far past the limit) is taken out
+// of the world, its particles removed and its error kept, and the others run on as they would have: A bit
+// for bit as alone on Serial, through the rebuilds after the removal (2000 steps); elsewhere within the
+// round-off bound of WithinRoundOff (300 steps).
+TEST(BatchedScenes, AFailedSceneIsTakenOutAndTheOthersRunOn) {
+  const long steps = test::is_serial() ? 2000 : 300;
+  const SceneARun a = alone(steps), b = batched(steps, -1, 1.0, true);
+  ASSERT_EQ(b.retired.size(), 1u);
+  EXPECT_EQ(b.retired[0].scene, 2);
+  EXPECT_NE(b.retired[0].reason.find("overlap of"), std::string::npos) << b.retired[0].reason;
+  EXPECT_GT(b.retired[0].step, steps / 2 + 1);  // after the sink's step: C's spheres had left by the sink
+  EXPECT_LT(b.retired[0].step, steps / 2 + 10);
+  EXPECT_EQ(b.left_in_c, 0);
+  ASSERT_EQ(b.scene_a.x.size(), a.scene_a.x.size());
+  bool same = false;
+  const double worst = worst_difference(a, b, same);
+  if (test::is_serial())
+    EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+  else
+    EXPECT_LT(worst, 1e-9);
+}
+
+// Without retire_failed_scenes (a run of one scene, or a caller that wants it) the failure stops the world
+// and names the scene.
+TEST(BatchedScenes, AFailedSceneStopsTheWorldUnlessRetired) {
+  try {
+    batched(300, -1, 1.0, true, false);
+    ADD_FAILURE() << "no SimulationError";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene 2 of the batch: step "), std::string::npos) << e.what();
+  }
 }

@@ -65,6 +65,32 @@ TEST(BatchRun, EachSceneOfABatchWritesWhatItWritesAlone) {
   EXPECT_EQ(fa.scene_id, fb.scene_id);
 }
 
+// A scene that fails in a batch (here its spheres are so soft, E = 1 kPa, that they sink 20 % of a diameter
+// into the floor as they land) writes its error.json and nothing else of a finished run; the batch runs on,
+// and its other scene writes what it writes alone.
+TEST(BatchRun, AFailedSceneIsReportedAndTheOthersFinish) {
+  const SceneSpec a = test::small_percolation_scene();
+  const SceneSpec soft = test::small_percolation_scene({"scene.seed=2", "materials.glass.youngs_modulus=1e3"});
+  const RunOptions alone_opt = quiet("failed-alone");
+  const RunOutcome alone = run_scene(a, alone_opt);
+  const std::vector<RunOptions> opts = {quiet("failed-soft"), quiet("failed-a")};
+  const auto out = run_batch({&soft, &a}, opts);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FALSE(out[0].completed);
+  EXPECT_NE(out[0].error.find("overlap of"), std::string::npos) << out[0].error;
+  const std::string err = test::read_text(opts[0].out_dir + "/error.json");
+  EXPECT_NE(err.find("taken out of its batch of 2 scenes"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/summary.json"));
+  ASSERT_TRUE(out[1].completed);
+  EXPECT_FALSE(std::filesystem::exists(opts[1].out_dir + "/error.json"));
+  EXPECT_EQ(out[1].summary["n_inserted"], alone.summary["n_inserted"]);
+  EXPECT_EQ(out[1].summary["steps"], alone.summary["steps"]);
+  if (!test::is_serial()) return;  // beyond here: equality of floating-point results
+  for (const char* key : {"vp", "fraction_passed", "n_removed", "kinetic_energy_J"})
+    EXPECT_EQ(out[1].summary[key], alone.summary[key]) << key;
+  EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
+}
+
 TEST(BatchRun, ScenesThatCannotShareAWorldAreRefused) {
   const SceneSpec a = test::small_percolation_scene();
   const SceneSpec wider = test::small_percolation_scene({"domain.hi=[0.07, 0.0585, 0.30]"});
