@@ -38,11 +38,11 @@ double smallest_diameter(const Manifest& m, const ManifestCase& c) {
   return d;
 }
 
-// One key's cases (in index order) cut into jobs of at most `batch`. With spread > 1 (sizes free in the
-// key) they are sorted by smallest diameter, largest first, and also cut where the diameters of a job
+// One key's cases (in index order) cut into groups of at most `batch`. With spread > 1 (sizes free in the
+// key) they are sorted by smallest diameter, largest first, and also cut where the diameters of a group
 // would span more than `spread`.
-void cut_group(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& group, const RunnerOptions& o,
-               int batch, double spread, std::vector<Job>& jobs) {
+void cut_group(const Manifest& m, const std::vector<JobCase>& group, int batch, double spread,
+               std::vector<std::vector<JobCase>>& out) {
   std::vector<std::pair<double, JobCase>> cases;
   for (const JobCase& c : group)
     cases.push_back({spread > 1 ? smallest_diameter(m, m.cases.at(static_cast<std::size_t>(c.index))) : 0.0, c});
@@ -50,17 +50,13 @@ void cut_group(const Manifest& m, const SweepDir& d, const std::vector<JobCase>&
     std::stable_sort(cases.begin(), cases.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<JobCase> cur;
   double first = 0;
-  auto flush = [&]() {
-    if (cur.size() == 1) jobs.push_back(single_case_job(m, d, cur.front(), o));
-    else if (cur.size() > 1) jobs.push_back(batch_job(m, d, cur, o));
-    cur.clear();
-  };
   for (const auto& [size, c] : cases) {
-    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || (spread > 1 && first > spread * size))) flush();
+    if (!cur.empty() && (static_cast<int>(cur.size()) == batch || (spread > 1 && first > spread * size)))
+      out.push_back(std::move(cur)), cur.clear();
     if (cur.empty()) first = size;
     cur.push_back(c);
   }
-  flush();
+  if (!cur.empty()) out.push_back(std::move(cur));
 }
 
 Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& cases, const RunnerOptions& o) {
@@ -86,25 +82,33 @@ Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& 
 
 }  // namespace
 
-std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
-                           const RunnerOptions& o, int batch, double size_spread) {
-  std::vector<Job> jobs;
+std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const std::vector<JobCase>& todo, int batch,
+                                               double size_spread) {
+  std::vector<std::vector<JobCase>> out;
   if (batch <= 1) {
-    for (const JobCase& c : todo) jobs.push_back(single_case_job(m, d, c, o));
-    return jobs;
+    for (const JobCase& c : todo) out.push_back({c});
+    return out;
   }
   std::map<std::string, std::vector<JobCase>> groups;  // cases per key, in index order
   std::vector<std::string> order;                      // keys in the order their first case came
   for (const JobCase& c : todo) {
     if (c.resume) {
-      jobs.push_back(single_case_job(m, d, c, o));
+      out.push_back({c});
       continue;
     }
     const std::string key = batch_key(m, m.cases.at(static_cast<std::size_t>(c.index)), size_spread <= 1);
     if (groups[key].empty()) order.push_back(key);
     groups[key].push_back(c);
   }
-  for (const std::string& key : order) cut_group(m, d, groups[key], o, batch, size_spread, jobs);
+  for (const std::string& key : order) cut_group(m, groups[key], batch, size_spread, out);
+  return out;
+}
+
+std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
+                           const RunnerOptions& o, int batch, double size_spread) {
+  std::vector<Job> jobs;
+  for (const std::vector<JobCase>& g : batch_groups(m, todo, batch, size_spread))
+    jobs.push_back(g.size() == 1 ? single_case_job(m, d, g.front(), o) : batch_job(m, d, g, o));
   return jobs;
 }
 

@@ -27,4 +27,10 @@ std::string batch_key(const Manifest& m, const ManifestCase& c, bool with_sizes 
 std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
                            const RunnerOptions& o, int batch, double size_spread = 1.0);
 
+// The cases of `todo` as make_jobs groups them, one group per job (a single case is a group of one), in
+// the order the jobs run; writes nothing. A chunk (--limit) takes its cases in this order, so that it runs
+// whole batches rather than a few cases of each.
+std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const std::vector<JobCase>& todo, int batch,
+                                               double size_spread = 1.0);
+
 }  // namespace sievelab::sweep

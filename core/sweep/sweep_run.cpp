@@ -182,10 +182,14 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
   // One view of the folder, rank 0's, so that the ranks split the same list.
   Plan plan;
   std::vector<int> encoded;
+  const int batch = o.batch > 0 ? o.batch : (o.device == Device::gpu ? 256 : 1);
   if (root) {
     plan = make_plan(m, d, o.retry_failed);
-    for (const JobCase& c : plan.todo) encoded.push_back(2 * c.index + (c.resume ? 1 : 0));
-    if (o.limit > 0 && static_cast<int>(encoded.size()) > o.limit) encoded.resize(static_cast<std::size_t>(o.limit));
+    // a chunk (--limit) takes the cases in the order the jobs would run them: whole batches first
+    const bool chunk = o.limit > 0 && static_cast<int>(plan.todo.size()) > o.limit;
+    for (const auto& g : batch_groups(m, plan.todo, chunk ? batch : 1, o.size_spread))
+      for (const JobCase& c : g) encoded.push_back(2 * c.index + (c.resume ? 1 : 0));
+    if (chunk) encoded.resize(static_cast<std::size_t>(o.limit));
   }
   ranks.broadcast(encoded);
   std::vector<JobCase> mine;
@@ -205,7 +209,6 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
     if (ranks.size() > 1) std::cerr << " per rank on " << ranks.size() << " ranks";
     std::cerr << "\n";
   }
-  const int batch = o.batch > 0 ? o.batch : (o.device == Device::gpu ? 256 : 1);
   const std::vector<Job> jobs = make_jobs(m, d, mine, ro, batch, o.size_spread);
   const bool one = ranks.size() == 1;  // several ranks: each reports its own share
   SweepProgress progress(one ? static_cast<int>(m.cases.size()) : static_cast<int>(mine.size()), one ? plan.done : 0,

@@ -296,3 +296,26 @@ TEST(SweepRun, LimitRunsAChunkAndTheRerunTheRest) {
   ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log2"), 0) << read_text(dir + "/log2");
   EXPECT_EQ(done(), 3);
 }
+
+// A chunk of a batched sweep runs whole batches: the grid puts the two fines sizes in alternate cases, and
+// --limit 2 --batch 2 runs the two cases of one size together (one batch) rather than one case of each
+// size (two runs, neither filling anything).
+TEST(SweepRun, ALimitedChunkRunsWholeBatches) {
+  const std::string dir = scratch_dir("limit-batches"), file = dir + "/sweep.toml", out = dir + "/out";
+  write_text(file, sweep_text("[grid]\nwalls.floor.vibration.frequency = [10.0, 15.0]\nclasses.fines.diameter = [0.00117, 0.0015]\n"));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--batch", "2", "--jobs", "1", "--limit", "2", "--quiet"}, dir + "/log1"), 0)
+      << read_text(dir + "/log1");
+  const Csv csv = read_csv(out + "/results.csv");
+  ASSERT_EQ(csv.rows.size(), 4u);
+  ASSERT_NE(csv.rows[0].at("param.classes.fines.diameter"), csv.rows[1].at("param.classes.fines.diameter"));
+  std::set<std::string> sizes;
+  int done = 0;
+  for (const auto& r : csv.rows) {
+    if (r.at("status") != "done") continue;
+    ++done;
+    sizes.insert(r.at("param.classes.fines.diameter"));
+    EXPECT_EQ(r.at("batch.scenes"), "2");
+  }
+  EXPECT_EQ(done, 2);
+  EXPECT_EQ(sizes.size(), 1u);
+}
