@@ -5,6 +5,10 @@
 #   bench/gpu/run_device_issue9.sh settle   the dense settle scene at N = 10k .. 8M and the copy bandwidth
 #   bench/gpu/run_device_issue9.sh batch "1 8 64" [t1 t2]   batched percolation cases per hour
 #   bench/gpu/run_device_issue9.sh profile "1 8 64" [duration]  time by phase of short batched percolation runs
+#   bench/gpu/run_device_issue9.sh ncu [N]  Nsight Compute's speed-of-light and memory sections of the force
+#                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
+#   bench/gpu/run_device_issue9.sh sweep SWEEP.toml [batch] [limit]   a chunk of a dataset sweep (issue 8),
+#                                           batched; its folder (snapshots left out) comes back as a tarball
 # Results go to $OUT (or ./device-out).
 set -uo pipefail
 OUT=${OUT:-$PWD/device-out}
@@ -39,4 +43,22 @@ case "${1:?tests|settle|batch}" in
       echo "M $M rc $?" >> "$OUT/rc.txt"
       grep -h '"neighbor_rebuilds"\|"particle_steps_per_s"' "$PWD/profile-out/M$M/case_0000/summary.json" >> "$OUT/profile_M$M.txt"
     done ;;
+  ncu)
+    NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
+    if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu.txt"; exit 0; fi
+    # the kernels by their functor types (Kokkos labels are not visible to ncu without a tools library);
+    # skip the first steps' launches (allocation, the first rebuild)
+    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel' \
+      --launch-skip 30 --launch-count 3 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
+      --section LaunchStats build-cuda/bench/bench_settle "${2:-1000000}" 40 dense > "$OUT/ncu.txt" 2>&1
+    echo "ncu rc $?" >> "$OUT/rc.txt" ;;
+  sweep)
+    sweep=${2:?sweep file}
+    dir=$PWD/runs/$(basename "$sweep" .toml)
+    # stopped (Ctrl-C: the running batch is lost, the finished ones are kept) in time for the tarball
+    timeout -s INT -k 30 "${SWEEP_SECONDS:-480}" build-cuda/cli/sievelab sweep "$sweep" --out "$dir" --batch "${3:-64}" \
+      --batch-size-spread 1.3 --limit "${4:-64}" > "$OUT/sweep_log.txt" 2>&1
+    echo "sweep rc $?" >> "$OUT/rc.txt"
+    find "$dir" -name snapshots -type d -prune -exec rm -rf {} +  # first and last frame of every case: too big to carry
+    tar czf "$OUT/$(basename "$sweep" .toml)_chunk.tgz" -C "$(dirname "$dir")" "$(basename "$dir")" ;;
 esac
