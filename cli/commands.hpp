@@ -9,6 +9,7 @@ void add_batch_command(CLI::App& app);        // batch_command.cpp
 void add_info_command(CLI::App& app);         // info_command.cpp
 void add_superellipse_command(CLI::App& app);  // superellipse_command.cpp
 void add_learn_command(CLI::App& app);  // learn_command.cpp
+void add_learn_active_command(CLI::App* learn);  // learn_active_command.cpp (a subcommand of learn)
 void add_porosity_command(CLI::App& app);     // porosity_command.cpp (SIEVELAB_ENABLE_OPENVDB)
 void add_render_command(CLI::App& app);       // render_command.cpp (SIEVELAB_ENABLE_OSMESA)
 void add_plot_command(CLI::App& app);         // plot_command.cpp

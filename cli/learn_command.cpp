@@ -286,5 +286,7 @@ void add_learn_command(CLI::App& app) {
   process->add_option("--bottom-model", po->bottom_model, "f_p2 of the bottom layer (double-layer screen)");
   process->add_option("--bottom-segment", po->bottom_segments, "A:f:theta of each bottom-layer segment");
   process->callback([=] { run_process(*po); });
+
+  add_learn_active_command(learn);  // learn_active_command.cpp
 }
 }  // namespace sievelab::cli

@@ -21,6 +21,7 @@ add_library(sievelab_ml STATIC
   linear_models.cpp
   stepwise_linear.cpp
   gpr_kernels.cpp
+  active_learning.cpp
   gpr.cpp
   libsvm_learner.cpp
   decision_tree.cpp

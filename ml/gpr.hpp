@@ -40,6 +40,7 @@ class GaussianProcessRegressor : public Regressor {
   double log_marginal_likelihood(const Eigen::VectorXd& params, Eigen::VectorXd* gradient = nullptr) const;
   void set_data(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
   const Eigen::VectorXd& parameters() const { return params_; }
+  const GprOptions& options() const { return opt_; }
   double beta() const { return beta_; }
   double fitted_log_marginal_likelihood() const { return lml_; }
   long gradient_evaluations() const { return evaluations_; }

@@ -14,7 +14,7 @@ function(sievelab_ml_test name)
 endfunction()
 
 sievelab_ml_test(test_ml_data test_table.cpp test_split.cpp test_metrics.cpp)
-sievelab_ml_test(test_ml_gpr test_gpr.cpp)
+sievelab_ml_test(test_ml_gpr test_gpr.cpp test_active_learning.cpp)
 sievelab_ml_test(test_ml_linear test_linear.cpp)
 sievelab_ml_test(test_ml_libsvm test_libsvm.cpp)
 sievelab_ml_test(test_ml_classifiers test_classifiers.cpp)

@@ -53,4 +53,18 @@ tr -d ' \n' < "$DIR/process.json" | grep -o '"overflow":\[[^]]*\]' | head -1 | t
   awk -F, '{ a = $1 - 25; b = $2 - 50; if (a < 0) a = -a; if (b < 0) b = -b; exit !(a < 1e-9 && b < 1e-9) }' ||
   fail "process overflow: $(cat "$DIR/process.json")"
 expect_error "expected A:f:theta" "$DIR/none" "$EXE" learn process "$DIR/fp.json" --sizes 1,2 --feed 100,50 --segment 2:30
+# active learning (issue 8 section 4) on a class boundary b > a: the curves and the summary are written, and
+# an initial design larger than the pool is refused with nothing written
+{
+  echo "a,b,label"
+  for i in $(seq 0 14); do for j in $(seq 0 14); do
+    awk -v i="$i" -v j="$j" 'BEGIN { printf "%.6g,%.6g,%d\n", i / 14, j / 14, (j > i) }'
+  done; done
+} > "$DIR/cls.csv"
+"$EXE" learn active "$DIR/cls.csv" --features a,b --target label --task classification --initial 6 --per-round 3 \
+  --max-cases 30 --repeats 2 --goal 0.9 --out "$DIR/act" > "$DIR/act.txt" || fail "learn active"
+[ "$(wc -l < "$DIR/act.csv")" -eq 10 ] || fail "learn active: $(wc -l < "$DIR/act.csv") lines in the curve, expected 10"
+grep -q '"cases_to_reach_goal"' "$DIR/act.json" || fail "learn active: no cases_to_reach_goal"
+expect_error "larger than the pool" "$DIR/big.json" "$EXE" learn active "$DIR/cls.csv" --features a,b --target label \
+  --initial 500 --out "$DIR/big"
 echo "PASS"
