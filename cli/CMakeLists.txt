@@ -13,7 +13,7 @@ add_executable(sievelab
 target_include_directories(sievelab PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sievelab PRIVATE sievelab_core CLI11::CLI11 nlohmann_json::nlohmann_json sievelab_warnings)
 if(TARGET sievelab_ml)  # `sievelab learn ...` (SIEVELAB_ENABLE_ML)
-  target_sources(sievelab PRIVATE learn_command.cpp learn_active_command.cpp)
+  target_sources(sievelab PRIVATE learn_command.cpp learn_active_command.cpp sweep_active.cpp)
   target_link_libraries(sievelab PRIVATE sievelab_ml)
   target_compile_definitions(sievelab PRIVATE SIEVELAB_HAVE_ML)
 endif()

@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
+#include "cli/sweep_active.hpp"
 #include "core/sweep/sweep_run.hpp"
 
 namespace sievelab::cli {
@@ -19,6 +20,7 @@ namespace {
 struct SweepArgs {
   sweep::SweepOptions options;
   std::string collect_dir;
+  ActiveSweepArgs active;
 };
 
 // What the children of this build compute on: the default execution space tells (no Kokkos start needed).
@@ -42,6 +44,14 @@ int sweep_command(SweepArgs a) {
   if (!(a.options.size_spread >= 1)) throw InputError("sievelab sweep: --batch-size-spread must be >= 1");
   if (a.options.limit < 0) throw InputError("sievelab sweep: --limit must be >= 1");
   a.options.device = build_device();
+  if (!a.active.key.empty()) {
+    if (a.options.limit > 0) throw InputError("sievelab sweep: --active chooses its own cases; drop --limit (use --max-cases)");
+#ifdef SIEVELAB_HAVE_ML
+    return run_active_sweep(a.options, a.active);
+#else
+    throw InputError("sievelab sweep: --active needs the ML component (build with SIEVELAB_ENABLE_ML=ON)");
+#endif
+  }
   return sweep::run_sweep(a.options);
 }
 
@@ -65,6 +75,16 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--retry-failed", a->options.retry_failed, "run the cases that failed in an earlier run again");
   cmd->add_option("--collect-only", a->collect_dir, "rebuild DIR/results.csv and results.h5 from its cases; run nothing");
   cmd->add_flag("--quiet", a->options.quiet, "no progress lines");
+  cmd->add_option("--active", a->active.key,
+                  "run the cases in active-learning rounds on this summary key (e.g. vp) instead of all (issue 8)");
+  cmd->add_option("--active-task", a->active.task, "regression (largest GPR variance next) or classification (straddle next)")
+      ->check(CLI::IsMember({"regression", "classification"}));
+  cmd->add_option("--initial", a->active.initial, "--active: cases of the first (maximin) round");
+  cmd->add_option("--per-round", a->active.per_round, "--active: cases per later round");
+  cmd->add_option("--max-cases", a->active.max_cases, "--active: stop at this many cases run (default: the whole design)");
+  cmd->add_option("--goal", a->active.goal,
+                  "--active: stop when the GPR's expected error over the cases not run is at most this (regression: "
+                  "its RMSE; classification: the fraction still uncertain)");
   cmd->callback([a]() {
     const int rc = sweep_command(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

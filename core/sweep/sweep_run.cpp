@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -185,6 +186,13 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
   const int batch = o.batch > 0 ? o.batch : (o.device == Device::gpu ? 256 : 1);
   if (root) {
     plan = make_plan(m, d, o.retry_failed);
+    if (o.restrict_to_only) {
+      const std::set<int> wanted(o.only.begin(), o.only.end());
+      std::vector<JobCase> kept;
+      for (const JobCase& c : plan.todo)
+        if (wanted.count(c.index)) kept.push_back(c);
+      plan.todo = kept;
+    }
     // a chunk (--limit) takes the cases in the order the jobs would run them: whole batches first
     const bool chunk = o.limit > 0 && static_cast<int>(plan.todo.size()) > o.limit;
     for (const auto& g : batch_groups(m, plan.todo, chunk ? batch : 1, o.size_spread))

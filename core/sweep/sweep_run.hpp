@@ -4,6 +4,7 @@
 // (docs/sweeps.md). Exit status: 0 when every case is done, 3 when the sweep ended with failed cases,
 // 130 when it was interrupted (rerun the same command to continue); errors throw.
 #include <string>
+#include <vector>
 
 namespace sievelab::sweep {
 
@@ -21,6 +22,10 @@ struct SweepOptions {
   int batch = 0;  // cases per process (core/sweep/batch_jobs.hpp); 0: 256 on a GPU build, 1 otherwise
   double size_spread = 1;  // > 1: cases differing in particle sizes within this factor share batches
   int limit = 0;  // > 0: run at most this many of the cases to run (a chunk of a sweep), then collect
+  // Run only these cases (manifest indices) of those still to run, then collect: an active-learning round
+  // (cli/sweep_active.cpp); `restrict_to_only` with an empty list writes the manifest and runs nothing.
+  bool restrict_to_only = false;
+  std::vector<int> only;
   bool dry_run = false;
   bool retry_failed = false;
   bool quiet = false;  // no progress lines (errors and the final line still print)

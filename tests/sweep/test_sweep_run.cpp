@@ -319,3 +319,44 @@ TEST(SweepRun, ALimitedChunkRunsWholeBatches) {
   EXPECT_EQ(done, 2);
   EXPECT_EQ(sizes.size(), 1u);
 }
+
+// --active runs the design in rounds: a maximin start of --initial cases, then --per-round cases a round
+// chosen by the GPR, until --max-cases; the rounds are logged in DIR/active.json, the table has every case
+// (the others not run), and a rerun continues from the cases done instead of starting over.
+TEST(SweepRun, ActiveRoundsRunTheChosenCasesOnly) {
+  const std::string dir = scratch_dir("active"), file = dir + "/sweep.toml", out = dir + "/out";
+  write_text(file, sweep_text("[grid]\nwalls.floor.vibration.frequency = [10.0, 12.0, 15.0, 18.0]\n"
+                              "walls.floor.vibration.amplitude = [0.0005, 0.00075, 0.001]\n"));
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--active", "kinetic_energy_J", "--initial", "4", "--per-round", "2",
+                          "--max-cases", "8", "--quiet"},
+                         dir + "/log1"),
+            0)
+      << read_text(dir + "/log1");
+  auto done = [&]() {
+    int n = 0;
+    for (const auto& r : read_csv(out + "/results.csv").rows) n += r.at("status") == "done";
+    return n;
+  };
+  EXPECT_EQ(read_csv(out + "/results.csv").rows.size(), 12u);
+  EXPECT_EQ(done(), 8);
+  const nlohmann::json log = read_json(out + "/active.json");
+  ASSERT_EQ(log["rounds"].size(), 4u);  // 4 (maximin), 2, 2, then the stop
+  EXPECT_EQ(log["rounds"][0]["design"], "maximin");
+  EXPECT_EQ(log["rounds"][0]["picked"].size(), 4u);
+  EXPECT_EQ(log["rounds"][1]["design"], "active");
+  EXPECT_EQ(log["rounds"][1]["picked"].size(), 2u);
+  EXPECT_TRUE(log["rounds"][1].contains("estimate"));
+  EXPECT_EQ(log["stopped"], "--max-cases reached");
+  EXPECT_EQ(log["features"].size(), 2u);
+  // a rerun with a larger budget continues: two more cases, not eight
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", out, "--active", "kinetic_energy_J", "--initial", "4", "--per-round", "2",
+                          "--max-cases", "10", "--quiet"},
+                         dir + "/log2"),
+            0)
+      << read_text(dir + "/log2");
+  EXPECT_EQ(done(), 10);
+  EXPECT_EQ(read_json(out + "/active.json")["rounds"][0]["cases_done"], 8);
+  // a key the summaries lack is an error naming it
+  EXPECT_NE(run_sievelab({"sweep", file, "--out", out, "--active", "no_such_key", "--max-cases", "11", "--quiet"}, dir + "/log3"), 0);
+  EXPECT_NE(read_text(dir + "/log3").find("no key 'no_such_key'"), std::string::npos) << read_text(dir + "/log3");
+}
