@@ -246,7 +246,10 @@ TEST(SweepFile, TheThesisSweepFilesLoadEveryCase) {
   const std::vector<std::pair<std::string, std::size_t>> files = {{"percolation_table3_2.toml", 294},
                                                                   {"percolation_spontaneous.toml", 12},
                                                                   {"single_deck_table4_3.toml", 588},
-                                                                  {"choking_table6_2.toml", 330}};
+                                                                  {"choking_table6_2.toml", 330},
+                                                                  {"double_layer_top_table5_2.toml", 144},
+                                                                  {"double_layer_bottom_table5_2.toml", 120},
+                                                                  {"percolation_reduced_af.toml", 64}};
   for (const auto& [name, n] : files) {
     const std::vector<Case> cases = cases_with_scenes(load_sweep(std::string(SIEVELAB_SWEEP_FILES) + "/" + name));
     EXPECT_EQ(cases.size(), n) << name;
