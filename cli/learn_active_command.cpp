@@ -31,7 +31,11 @@ struct ActiveArgs {
 void run_active(ActiveArgs a) {
   for (const auto& f : a.features)
     if (f == a.target) throw MlError("column '" + f + "' is given both as a feature and as the target");
-  const Table table = read_table(a.data);
+  std::vector<std::string> columns = a.features;
+  columns.push_back(a.target);
+  const Table table = read_table(a.data, columns);  // a sweep's results.csv: its done cases
+  if (table.skipped_rows > 0)
+    std::cerr << "sievelab learn active: " << table.skipped_rows << " rows of cases not done left out of '" << a.data << "'\n";
   const Eigen::MatrixXd X = table.select(a.features);
   const Eigen::VectorXd y = table.select({a.target}).col(0);
   a.study.task = a.task == "classification" ? ActiveTask::classification : ActiveTask::regression;

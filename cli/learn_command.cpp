@@ -47,6 +47,16 @@ void check_disjoint(const CommonOptions& o) {
       if (t == f) throw MlError("column '" + t + "' is given both as a feature and as a target");
 }
 
+// The features and targets of DATA (a sweep's results.csv gives its done cases; the note says how many not).
+Table read_data(const CommonOptions& o) {
+  std::vector<std::string> columns = o.features;
+  columns.insert(columns.end(), o.targets.begin(), o.targets.end());
+  Table t = read_table(o.data, columns);
+  if (t.skipped_rows > 0)
+    std::cerr << "sievelab learn: " << t.skipped_rows << " rows of cases not done left out of '" << o.data << "'\n";
+  return t;
+}
+
 void list_learners() {
   for (Task t : {Task::regression, Task::classification}) {
     std::cout << task_name(t) << ":\n";
@@ -57,7 +67,7 @@ void list_learners() {
 void run_compare(const CommonOptions& o, const std::vector<std::string>& only, double test_fraction, int kfold,
                  const std::string& out, bool json) {
   check_disjoint(o);
-  const Table table = read_table(o.data);
+  const Table table = read_data(o);
   CompareOptions c;
   c.seed = o.seed;
   c.test_fraction = test_fraction;
@@ -83,7 +93,7 @@ void run_compare(const CommonOptions& o, const std::vector<std::string>& only, d
 
 void run_train(const CommonOptions& o, const std::string& learner, const std::string& out) {
   check_disjoint(o);
-  const Table table = read_table(o.data);
+  const Table table = read_data(o);
   LearnerSettings s;
   s.seed = o.seed;
   s.gpr_restarts = o.restarts;

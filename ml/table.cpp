@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -20,12 +21,28 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Cells of one CSV line; a cell in double quotes may hold commas, and "" in it is one quote (RFC 4180, as
+// the sweep's results.csv writes text).
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') cell += '"', ++i;
+      else if (ch == '"') quoted = false;
+      else cell += ch;
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      cells.push_back(trim(cell));
+      cell.clear();
+    } else {
+      cell += ch;
+    }
+  }
+  cells.push_back(trim(cell));
   return cells;
 }
 
@@ -39,11 +56,14 @@ std::string list_names(const std::vector<std::string>& names) {
 }  // namespace
 
 void split_name_unit(const std::string& cell, std::string& name, std::string& unit) {
-  const auto open = cell.find('[');
-  const auto close = cell.rfind(']');
-  if (open != std::string::npos && close != std::string::npos && close > open) {
-    name = trim(cell.substr(0, open));
-    unit = trim(cell.substr(open + 1, close - open - 1));
+  // "name [unit]": the bracket after a space and closing the cell; "counts[0]" (an array element of a
+  // sweep table) is a name
+  const std::string c = trim(cell);
+  const auto open = c.rfind(" [");
+  const auto close = c.size() - 1;
+  if (open != std::string::npos && !c.empty() && c[close] == ']') {
+    name = trim(c.substr(0, open));
+    unit = trim(c.substr(open + 2, close - open - 2));
   } else {
     name = trim(cell);
     unit.clear();
@@ -225,6 +245,90 @@ Table read_table(const std::string& path) {
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   if (ext == ".h5" || ext == ".hdf5") return read_hdf5(path);
   return read_csv(path);
+}
+
+Table read_csv_columns(const std::string& path, const std::vector<std::string>& wanted) {
+  std::ifstream in(path);
+  if (!in) throw MlError("cannot open table '" + path + "'");
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!is_blank(line)) break;
+  }
+  if (is_blank(line)) throw MlError("'" + path + "': empty file, expected a header line of column names");
+  std::vector<std::string> names, units;
+  for (const auto& cell : split_csv_line(line)) {
+    std::string name, unit;
+    split_name_unit(cell, name, unit);
+    names.push_back(name);
+    units.push_back(unit);
+  }
+  Table t;
+  t.source = path;
+  std::vector<std::size_t> index;
+  for (const auto& w : wanted) {
+    const auto it = std::find(names.begin(), names.end(), w);
+    if (it == names.end()) throw MlError("'" + path + "': no column '" + w + "' (columns present: " + list_names(names) + ")");
+    if (std::find(it + 1, names.end(), w) != names.end())
+      throw MlError("'" + path + "': column '" + w + "' appears twice in the header");
+    index.push_back(static_cast<std::size_t>(it - names.begin()));
+    t.names.push_back(w);
+    t.units.push_back(units[index.back()]);
+  }
+  const auto status = std::find(names.begin(), names.end(), "status");
+  const bool sweep = status != names.end();
+  const std::size_t status_col = sweep ? static_cast<std::size_t>(status - names.begin()) : 0;
+  std::vector<double> data;
+  std::size_t rows = 0, skipped = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (is_blank(line)) continue;
+    const auto cells = split_csv_line(line);
+    if (cells.size() != names.size())
+      throw MlError("'" + path + "' line " + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+                    " cells, expected " + std::to_string(names.size()) + " (one per header column)");
+    if (sweep && cells[status_col] != "done") {
+      ++skipped;
+      continue;
+    }
+    for (std::size_t j = 0; j < index.size(); ++j) {
+      const std::string& c = cells[index[j]];
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(c.c_str(), &end);
+      if (c.empty() || end != c.c_str() + c.size() || errno == ERANGE)
+        throw MlError("'" + path + "' line " + std::to_string(line_no) + ", column '" + wanted[j] + "': '" + c +
+                      "' is not a number");
+      if (!std::isfinite(v))
+        throw MlError("'" + path + "' line " + std::to_string(line_no) + ", column '" + wanted[j] + "': value '" + c +
+                      "' is not finite (NaN or Inf)");
+      data.push_back(v);
+    }
+    ++rows;
+  }
+  if (rows == 0) throw MlError("'" + path + "': no rows" + (sweep ? " of done cases" : ""));
+  t.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(wanted.size()));
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < wanted.size(); ++j)
+      t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = data[i * wanted.size() + j];
+  t.skipped_rows = skipped;
+  return t;
+}
+
+Table read_table(const std::string& path, const std::vector<std::string>& columns) {
+  const auto dot = path.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  if (ext == ".h5" || ext == ".hdf5") {
+    const Table all = read_hdf5(path);
+    Table t;
+    t.source = path;
+    t.names = columns;
+    t.units = all.units_of(columns);
+    t.values = all.select(columns);
+    return t;
+  }
+  return read_csv_columns(path, columns);
 }
 
 void write_csv(const std::string& path, const Table& table) {

@@ -17,6 +17,7 @@ struct Table {
   std::vector<std::string> units;  // same length as names; "" when not given
   Eigen::MatrixXd values;          // rows = samples, cols = columns
   std::string source;              // file it came from (for error messages)
+  std::size_t skipped_rows = 0;    // rows of a sweep's results table left out (cases not done)
 
   Eigen::Index rows() const { return values.rows(); }
   // Index of a column; throws naming the file, the column and the columns present.
@@ -30,6 +31,11 @@ Table read_csv(const std::string& path);
 Table read_hdf5(const std::string& path);
 // By extension: .h5/.hdf5 -> HDF5, anything else -> CSV.
 Table read_table(const std::string& path);
+// Only `columns`, in that order; the other columns may hold anything (text, empty cells). A CSV with a
+// `status` column (a sweep's results.csv, core/sweep/results_table.hpp) gives its rows with status
+// "done" only, and counts the others in skipped_rows.
+Table read_table(const std::string& path, const std::vector<std::string>& columns);
+Table read_csv_columns(const std::string& path, const std::vector<std::string>& columns);
 
 // Atomic writes (temporary name, then rename).
 void write_csv(const std::string& path, const Table& table);

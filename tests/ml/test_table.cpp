@@ -55,6 +55,30 @@ TEST(Table, BadCsvCellsGiveErrorsNamingFileLineAndColumn) {
   EXPECT_NE(error_of([&] { read_csv("/nonexistent/x.csv"); }).find("cannot open"), std::string::npos);
 }
 
+// A sweep's results.csv (core/sweep/results_table.hpp) read for learning: only the named columns, its done
+// rows only, text with commas in quotes, array elements named key[0] (not units), empty cells elsewhere.
+TEST(Table, SweepResultsGiveTheDoneCasesOfTheNamedColumns) {
+  const auto path = temp_file("sweep.csv",
+                              "case_index,status,error,param.A,vp,hist[0],hist[1],description\n"
+                              "0,done,,1.5,0.25,3,4,\"bed, vibrated\"\n"
+                              "1,failed,\"overlap, 40 %\",2.5,,,,\"bed, vibrated\"\n"
+                              "2,done,,3.5,0.5,5,6,\"say \"\"hi\"\"\"\n");
+  const Table t = read_table(path, {"param.A", "vp", "hist[1]"});
+  ASSERT_EQ(t.rows(), 2);
+  EXPECT_EQ(t.skipped_rows, 1u);
+  EXPECT_EQ(t.names, (std::vector<std::string>{"param.A", "vp", "hist[1]"}));
+  EXPECT_EQ(t.units, (std::vector<std::string>{"", "", ""}));
+  EXPECT_EQ(t.values(1, 0), 3.5);
+  EXPECT_EQ(t.values(1, 2), 6.0);
+  EXPECT_NE(error_of([&] { read_table(path, {"param.B"}); }).find("no column 'param.B'"), std::string::npos);
+  // a table without a status column keeps every row, strictly numeric in the named columns
+  const auto plain = temp_file("plain.csv", "A [mm],B,C\n1,2,x\n3,4,y\n");
+  const Table p = read_table(plain, {"B", "A"});
+  EXPECT_EQ(p.rows(), 2);
+  EXPECT_EQ(p.units, (std::vector<std::string>{"", "mm"}));
+  EXPECT_NE(error_of([&] { read_table(plain, {"C"}); }).find("'x' is not a number"), std::string::npos);
+}
+
 TEST(Table, Hdf5RoundTripKeepsValuesAndUnits) {
   Table t;
   t.names = {"d", "P1"};
