@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Collects the summary.json files of run_packing_grid.sh into one results file (bench/results/).
 
-  collect_packing.py GRID_DIR OUT.json [--note TEXT]
+  collect_packing.py GRID_DIR OUT.json [--note TEXT] [--command TEXT] [--commit HASH]
+
+--command: the command line that ran the grid (recorded as is); --commit: the commit the sievelab binary was built
+at (default: this checkout's HEAD).
 
 Rows per run; per-mu mean coordination numbers; phi against alpha per (eta, mu); the table-vs-exact whole-packing
 speed-up for every case run with both models (same machine, same scene, CPU time of the simulation phase)."""
@@ -10,6 +13,7 @@ import json
 import os
 import subprocess
 import sys
+from datetime import datetime, timezone
 from collections import defaultdict
 
 
@@ -26,9 +30,23 @@ def lscpu():
     return info
 
 
+def option(name, default=""):
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
+
+
+def head_commit():
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True,
+                              cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+
+
 def main():
     grid, out = sys.argv[1], sys.argv[2]
-    note = sys.argv[sys.argv.index("--note") + 1] if "--note" in sys.argv else ""
+    note = option("--note")
+    command = option("--command")
+    commit = option("--commit") or head_commit()
     rows = []
     for path in sorted(glob.glob(os.path.join(grid, "*", "summary.json"))):
         with open(path) as f:
@@ -98,7 +116,11 @@ def main():
     result = {
         "benchmark": "superellipse packing (thesis 7.2.4, Table 7-3; issue 5 section 3)",
         "note": note,
-        "machine": {"lscpu": lscpu(), "build": "Release, Kokkos Serial backend, one process (nice -n 10)"},
+        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "commit": commit,
+        "command": command,
+        "machine": {"lscpu": lscpu(), "shared": "2 CPUs shared with other engineers' jobs",
+                    "build": "Release, Kokkos Serial backend, one process (nice -n 10)"},
         "runs": len(rows),
         "mean_coordination_number_by_mu": {f"{mu:g}": sum(v) / len(v) for mu, v in sorted(cn_by_mu.items())},
         "packing_fraction_vs_alpha": dict(sorted(phi_curves.items())),
