@@ -88,57 +88,7 @@ std::vector<std::string> Table::units_of(const std::vector<std::string>& columns
   return out;
 }
 
-Table read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MlError("cannot open table '" + path + "'");
-  Table t;
-  t.source = path;
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!is_blank(line)) break;
-  }
-  if (is_blank(line)) throw MlError("'" + path + "': empty file, expected a header line of column names");
-  for (const auto& cell : split_csv_line(line)) {
-    std::string name, unit;
-    split_name_unit(cell, name, unit);
-    if (name.empty()) throw MlError("'" + path + "' line " + std::to_string(line_no) + ": empty column name in header");
-    for (const auto& n : t.names)
-      if (n == name) throw MlError("'" + path + "': column '" + name + "' appears twice in the header");
-    t.names.push_back(name);
-    t.units.push_back(unit);
-  }
-  std::vector<double> data;
-  std::size_t rows = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (is_blank(line)) continue;
-    const auto cells = split_csv_line(line);
-    if (cells.size() != t.names.size())
-      throw MlError("'" + path + "' line " + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
-                    " cells, expected " + std::to_string(t.names.size()) + " (one per header column)");
-    for (std::size_t j = 0; j < cells.size(); ++j) {
-      const std::string& c = cells[j];
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || end != c.c_str() + c.size() || errno == ERANGE)
-        throw MlError("'" + path + "' line " + std::to_string(line_no) + ", column '" + t.names[j] +
-                      "': '" + c + "' is not a number");
-      if (!std::isfinite(v))
-        throw MlError("'" + path + "' line " + std::to_string(line_no) + ", column '" + t.names[j] +
-                      "': value '" + c + "' is not finite (NaN or Inf)");
-      data.push_back(v);
-    }
-    ++rows;
-  }
-  t.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(t.names.size()));
-  for (std::size_t i = 0; i < rows; ++i)
-    for (std::size_t j = 0; j < t.names.size(); ++j)
-      t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = data[i * t.names.size() + j];
-  return t;
-}
+Table read_csv(const std::string& path) { return read_csv_columns(path, {}); }
 
 namespace {
 struct Hdf5Columns {
@@ -247,7 +197,7 @@ Table read_table(const std::string& path) {
   return read_csv(path);
 }
 
-Table read_csv_columns(const std::string& path, const std::vector<std::string>& wanted) {
+Table read_csv_columns(const std::string& path, const std::vector<std::string>& columns) {
   std::ifstream in(path);
   if (!in) throw MlError("cannot open table '" + path + "'");
   std::string line;
@@ -261,9 +211,12 @@ Table read_csv_columns(const std::string& path, const std::vector<std::string>& 
   for (const auto& cell : split_csv_line(line)) {
     std::string name, unit;
     split_name_unit(cell, name, unit);
+    if (name.empty()) throw MlError("'" + path + "' line " + std::to_string(line_no) + ": empty column name in header");
     names.push_back(name);
     units.push_back(unit);
   }
+  const bool all = columns.empty();  // the whole table: every cell a number, no row left out
+  const std::vector<std::string>& wanted = all ? names : columns;
   Table t;
   t.source = path;
   std::vector<std::size_t> index;
@@ -277,8 +230,8 @@ Table read_csv_columns(const std::string& path, const std::vector<std::string>& 
     t.units.push_back(units[index.back()]);
   }
   const auto status = std::find(names.begin(), names.end(), "status");
-  const bool sweep = status != names.end();
-  const std::size_t status_col = sweep ? static_cast<std::size_t>(status - names.begin()) : 0;
+  const bool sweep = !all && status != names.end();
+  const std::size_t status_col = static_cast<std::size_t>(status - names.begin());
   std::vector<double> data;
   std::size_t rows = 0, skipped = 0;
   while (std::getline(in, line)) {
@@ -307,11 +260,11 @@ Table read_csv_columns(const std::string& path, const std::vector<std::string>& 
     }
     ++rows;
   }
-  if (rows == 0) throw MlError("'" + path + "': no rows" + (sweep ? " of done cases" : ""));
+  if (sweep && rows == 0) throw MlError("'" + path + "': no rows of done cases");
   t.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(wanted.size()));
   for (std::size_t i = 0; i < rows; ++i)
-    for (std::size_t j = 0; j < wanted.size(); ++j)
-      t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = data[i * wanted.size() + j];
+    for (std::size_t k = 0; k < wanted.size(); ++k)
+      t.values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = data[i * wanted.size() + k];
   t.skipped_rows = skipped;
   return t;
 }

@@ -35,7 +35,7 @@ Table read_table(const std::string& path);
 // `status` column (a sweep's results.csv, core/sweep/results_table.hpp) gives its rows with status
 // "done" only, and counts the others in skipped_rows.
 Table read_table(const std::string& path, const std::vector<std::string>& columns);
-Table read_csv_columns(const std::string& path, const std::vector<std::string>& columns);
+Table read_csv_columns(const std::string& path, const std::vector<std::string>& columns);  // empty: every column (read_csv)
 
 // Atomic writes (temporary name, then rename).
 void write_csv(const std::string& path, const Table& table);
