@@ -7,10 +7,13 @@
 // sqrt(mean predictive variance) (classification: the fraction of them still straddling the boundary),
 // is at or below --goal, at --max-cases, or when the pool is exhausted. Each round is an ordinary sweep
 // run of those cases (batched, resumable, MPI as always); DIR/active.json logs the rounds. Rerunning the
-// command continues from the cases done.
+// command continues from the cases done. Failed cases are left out of the fit, and the candidates nearer
+// to a failed case than to any done one are left for last (ml/active_learning.hpp: next_cases).
 #include "cli/sweep_active.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -123,7 +126,11 @@ int run_active_sweep(sweep::SweepOptions o, const ActiveSweepArgs& a) {
       r["estimate_is"] = task == ActiveTask::regression ? "sqrt(mean GPR predictive variance) over the cases not run"
                                                         : "fraction of the cases not run whose 95 % band straddles the boundary";
       if (a.goal > 0 && estimate <= a.goal) stop = "goal reached";
-      else picks = next_cases(gpr, Xl, y, Xs, excluded, std::min(room, a.per_round), task);
+      else {
+        std::vector<int> failed;
+        std::set_difference(excluded.begin(), excluded.end(), done.begin(), done.end(), std::back_inserter(failed));
+        picks = next_cases(gpr, Xl, y, Xs, done, std::min(room, a.per_round), task, failed);
+      }
       r["design"] = "active";
     }
     if (stop.empty() && picks.empty()) stop = "every case has run";

@@ -49,9 +49,25 @@ Eigen::VectorXd acquisition(const GaussianProcessRegressor& gpr, const Eigen::Ma
 }
 
 std::vector<int> next_cases(const GaussianProcessRegressor& gpr, const Eigen::MatrixXd& X_l, const Eigen::VectorXd& y_l,
-                            const Eigen::MatrixXd& pool, const std::vector<int>& labelled, int k, ActiveTask task) {
+                            const Eigen::MatrixXd& pool, const std::vector<int>& labelled, int k, ActiveTask task,
+                            const std::vector<int>& failed) {
   std::vector<char> used(static_cast<std::size_t>(pool.rows()), 0);
   for (const int r : labelled) used[static_cast<std::size_t>(r)] = 1;
+  for (const int r : failed) used[static_cast<std::size_t>(r)] = 1;
+  // candidates in the failed cases' neighbourhood (nearer to one of them than to any labelled case)
+  std::vector<char> near_failure(static_cast<std::size_t>(pool.rows()), 0);
+  if (!failed.empty()) {
+    int open = 0;
+    for (Eigen::Index i = 0; i < pool.rows(); ++i) {
+      if (used[static_cast<std::size_t>(i)]) continue;
+      double ok = std::numeric_limits<double>::infinity(), bad = ok;
+      for (Eigen::Index j = 0; j < X_l.rows(); ++j) ok = std::min(ok, (pool.row(i) - X_l.row(j)).squaredNorm());
+      for (const int f : failed) bad = std::min(bad, (pool.row(i) - pool.row(f)).squaredNorm());
+      near_failure[static_cast<std::size_t>(i)] = bad < ok;
+      open += bad >= ok;
+    }
+    if (open == 0) std::fill(near_failure.begin(), near_failure.end(), 0);  // nothing else left: try them
+  }
   GprOptions fixed = gpr.options();  // the round's hyperparameters, conditioned on the picks at their predicted means
   fixed.optimize = false;
   fixed.initial = gpr.parameters();
@@ -64,7 +80,8 @@ std::vector<int> next_cases(const GaussianProcessRegressor& gpr, const Eigen::Ma
     const Eigen::VectorXd score = acquisition(*current, pool, task);
     int best = -1;
     for (int i = 0; i < pool.rows(); ++i)
-      if (!used[static_cast<std::size_t>(i)] && (best < 0 || score(i) > score(best))) best = i;
+      if (!used[static_cast<std::size_t>(i)] && !near_failure[static_cast<std::size_t>(i)] && (best < 0 || score(i) > score(best)))
+        best = i;
     if (best < 0) break;  // the pool is exhausted
     used[static_cast<std::size_t>(best)] = 1;
     picks.push_back(best);

@@ -31,8 +31,13 @@ Eigen::VectorXd acquisition(const GaussianProcessRegressor& gpr, const Eigen::Ma
 
 // The next `k` rows of `pool` to run, none of `labelled`, picked one after the other as described above.
 // `gpr` was fitted on the labelled rows (X_l, y_l); its hyperparameters stay fixed within the round.
+// `failed`: pool rows whose runs failed (a blow-up, an overlap limit). They teach the GPR nothing, so
+// their region would keep its large variance and draw pick after pick; a candidate nearer to a failed
+// case than to any labelled one is skipped (a nearest-neighbour guess at where runs fail), unless no
+// other candidate is left.
 std::vector<int> next_cases(const GaussianProcessRegressor& gpr, const Eigen::MatrixXd& X_l, const Eigen::VectorXd& y_l,
-                            const Eigen::MatrixXd& pool, const std::vector<int>& labelled, int k, ActiveTask task);
+                            const Eigen::MatrixXd& pool, const std::vector<int>& labelled, int k, ActiveTask task,
+                            const std::vector<int>& failed = {});
 
 struct ActiveStudyOptions {
   ActiveTask task = ActiveTask::regression;

@@ -219,8 +219,12 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
   }
   const std::vector<Job> jobs = make_jobs(m, d, mine, ro, batch, o.size_spread);
   const bool one = ranks.size() == 1;  // several ranks: each reports its own share
-  SweepProgress progress(one ? static_cast<int>(m.cases.size()) : static_cast<int>(mine.size()), one ? plan.done : 0,
-                         one ? plan.failed : 0, label, !o.quiet);
+  // the progress counts what this run can reach: the whole design, or a round's cases (--active) on top of
+  // those already done or failed
+  const int reach = o.restrict_to_only ? plan.done + plan.failed + static_cast<int>(encoded.size())
+                                       : static_cast<int>(m.cases.size());
+  SweepProgress progress(one ? reach : static_cast<int>(mine.size()), one ? plan.done : 0, one ? plan.failed : 0, label,
+                         !o.quiet);
   const RunTally tally = run_jobs(m, d, jobs, ro, progress);
 
   const bool all_finished = ranks.all(!tally.stopped);  // also the barrier before rank 0 reads every case

@@ -69,6 +69,29 @@ TEST(ActiveLearning, PicksGoWhereTheVarianceIsLargestAndSpreadWithinARound) {
   EXPECT_NEAR(rest[1], 30, 2);
 }
 
+// A failed run (the corner of the design where the soft spheres overlap past the limit) teaches the GPR
+// nothing: without care its neighbourhood keeps the largest variance and draws the next picks into more
+// failures. Candidates nearer to a failed case than to any labelled one are left for last.
+TEST(ActiveLearning, PicksStayAwayFromWhereRunsFailed) {
+  const Eigen::MatrixXd pool = line(41);
+  const std::vector<int> labelled = {0, 20};
+  Eigen::MatrixXd Xl(2, 1);
+  Xl << 0.0, 0.5;
+  Eigen::VectorXd yl(2);
+  yl << 0.0, 1.0;
+  GprOptions o;
+  o.optimize = false;
+  o.initial = Eigen::Vector3d(std::log(0.3), 0.0, std::log(1e-6));
+  GaussianProcessRegressor gpr(o);
+  gpr.fit(Xl, yl);
+  // unaware, the first pick is the far end (x = 1), the largest variance
+  EXPECT_EQ(next_cases(gpr, Xl, yl, pool, labelled, 1, ActiveTask::regression).front(), 40);
+  // with x = 1 failed, no pick lies nearer to it than to the labelled cases (x <= 0.75, the midpoint)
+  const std::vector<int> picks = next_cases(gpr, Xl, yl, pool, labelled, 3, ActiveTask::regression, {40});
+  ASSERT_EQ(picks.size(), 3u);
+  for (const int p : picks) EXPECT_LE(p, 30) << p;
+}
+
 TEST(ActiveLearning, StraddleReachesTheChokingAccuracyWithFewerCases) {
   Eigen::MatrixXd X;
   Eigen::VectorXd y;
