@@ -105,7 +105,9 @@ void run_train(const CommonOptions& o, const std::string& learner, const std::st
 
 void run_predict(const std::string& model_path, const std::string& data, const std::string& out) {
   const Model m = Model::load(model_path);
-  const Table table = read_table(data);
+  const Table table = read_table(data, m.feature_names());  // a sweep's results.csv: its done cases
+  if (table.skipped_rows > 0)
+    std::cerr << "sievelab learn: " << table.skipped_rows << " rows of cases not done left out of '" << data << "'\n";
   const Eigen::MatrixXd X = table.select(m.feature_names());
   for (const auto& w : m.range_warnings(X)) std::cerr << "sievelab: warning: '" << data << "' " << w << "\n";
   std::ostringstream csv;

@@ -75,6 +75,7 @@ Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& 
   Job job;
   job.cases = cases;
   job.command.argv = {o.exe, "batch", m.base, "--cases", file, "--out", dir, "--quiet"};
+  job.command.exec_path = o.exec_path;
   job.command.log = dir + "/" + first + ".log";
   job.command.env = o.env;
   return job;

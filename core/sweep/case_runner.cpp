@@ -129,6 +129,7 @@ Job single_case_job(const Manifest& m, const SweepDir& d, const JobCase& c, cons
   job.cases = {c};
   std::vector<std::string>& argv = job.command.argv;
   argv = {o.exe, "run", m.base};
+  job.command.exec_path = o.exec_path;
   for (const std::string& s : mc.set) argv.insert(argv.end(), {"--set", s});
   argv.insert(argv.end(), {"--out", cd.dir, "--quiet"});
   if (c.resume) argv.push_back("--resume");

@@ -37,7 +37,10 @@ struct Job {
 };
 
 struct RunnerOptions {
-  std::string exe;  // the sievelab executable
+  std::string exe;  // the sievelab executable (as the records show it)
+  // what the children execute: empty, `exe`; /proc/self/exe for this sweep's own binary, so that every
+  // case runs the binary the sweep started with even when a rebuild replaces the file meanwhile
+  std::string exec_path;
   int jobs = 1;     // child processes at a time
   std::vector<std::pair<std::string, std::string>> env;  // for every child (OMP_NUM_THREADS, CUDA_VISIBLE_DEVICES)
   int rank = 0;

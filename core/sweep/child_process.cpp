@@ -69,6 +69,7 @@ pid_t spawn(const ChildCommand& c) {
   // Everything the child needs is prepared before fork: after it, only system calls.
   std::vector<std::string> args = c.argv, env = child_environment(c);
   std::vector<char*> argp = pointers(args), envp = pointers(env);
+  const char* exec_file = c.exec_path.empty() ? argp[0] : c.exec_path.c_str();
   const int log = ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open " + c.log + ": " + std::strerror(errno));
   write_all(log, c.header.c_str());
@@ -94,9 +95,9 @@ pid_t spawn(const ChildCommand& c) {
     if (null_in >= 0) ::dup2(null_in, 0);
     ::dup2(log, 1);
     ::dup2(log, 2);
-    ::execve(argp[0], argp.data(), envp.data());
+    ::execve(exec_file, argp.data(), envp.data());
     write_all(2, "sievelab sweep: cannot execute ");
-    write_all(2, argp[0]);
+    write_all(2, exec_file);
     write_all(2, ": ");
     write_all(2, std::strerror(errno));
     write_all(2, "\n");

@@ -17,6 +17,7 @@ struct ChildCommand {
   std::string log;                // stdout and stderr are appended here; stdin is /dev/null
   std::string header;             // written to the log before the child starts
   std::vector<std::pair<std::string, std::string>> env;  // set (or replaced) in the child's environment
+  std::string exec_path;          // the file to execute, when not argv[0] (/proc/self/exe: this very binary)
 };
 
 struct ExitStatus {

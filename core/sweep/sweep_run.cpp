@@ -57,6 +57,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 RunnerOptions runner_options(const SweepOptions& o, const Ranks& ranks, const std::string& label) {
   RunnerOptions r;
   r.exe = o.exe.empty() ? self_executable() : o.exe;
+  if (o.exe.empty()) r.exec_path = "/proc/self/exe";
   r.rank = ranks.rank();
   const int cores = cores_per_rank(ranks);
   r.jobs = o.jobs > 0 ? o.jobs : (o.device == Device::gpu ? 1 : cores);

@@ -8,8 +8,12 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <optional>
+#include <chrono>
+#include <thread>
 
 #include "core/io/hdf5_util.hpp"
+#include "core/sweep/child_process.hpp"
 #include "sweep_test_util.hpp"
 
 using namespace sievelab::sweep::test;
@@ -359,4 +363,23 @@ TEST(SweepRun, ActiveRoundsRunTheChosenCasesOnly) {
   // a key the summaries lack is an error naming it
   EXPECT_NE(run_sievelab({"sweep", file, "--out", out, "--active", "no_such_key", "--max-cases", "11", "--quiet"}, dir + "/log3"), 0);
   EXPECT_NE(read_text(dir + "/log3").find("no key 'no_such_key'"), std::string::npos) << read_text(dir + "/log3");
+}
+
+// A sweep's children execute the binary the sweep started with (/proc/self/exe), whatever file now has its
+// name: a rebuild during a sweep used to make every later case fail ("cannot execute ... (deleted)").
+TEST(ChildProcess, ExecPathRunsThisBinaryWhateverArgv0Says) {
+  namespace sw = sievelab::sweep;
+  sw::ChildCommand c;
+  c.argv = {"/nonexistent/sievelab", "--gtest_list_tests", "--gtest_filter=ChildProcess.*"};
+  c.exec_path = "/proc/self/exe";
+  c.log = scratch_dir("exec-self") + "/log";
+  const pid_t pid = sw::spawn(c);
+  std::optional<sw::ExitStatus> st;
+  for (int k = 0; k < 600 && !st; ++k) {
+    st = sw::poll(pid);
+    if (!st) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(st.has_value());
+  EXPECT_TRUE(st->ok()) << st->str() << ": " << read_text(c.log);
+  EXPECT_NE(read_text(c.log).find("ExecPathRunsThisBinaryWhateverArgv0Says"), std::string::npos) << read_text(c.log);
 }
