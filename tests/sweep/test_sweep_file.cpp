@@ -249,7 +249,8 @@ TEST(SweepFile, TheThesisSweepFilesLoadEveryCase) {
                                                                   {"choking_table6_2.toml", 330},
                                                                   {"double_layer_top_table5_2.toml", 144},
                                                                   {"double_layer_bottom_table5_2.toml", 120},
-                                                                  {"percolation_reduced_af.toml", 64}};
+                                                                  {"percolation_reduced_af.toml", 64},
+                                                                  {"percolation_reduced_af_pool.toml", 200}};
   for (const auto& [name, n] : files) {
     const std::vector<Case> cases = cases_with_scenes(load_sweep(std::string(SIEVELAB_SWEEP_FILES) + "/" + name));
     EXPECT_EQ(cases.size(), n) << name;
