@@ -187,16 +187,15 @@ class Simulation {
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
-  // The failing scenes' errors: each scene whose worst contact exceeds the overlap limit (or, when none
-  // does any more, the scene of the worst contact), or that holds a non-finite state.
+  // The failing scenes' errors: each scene whose contacts exceeded the overlap limit in the last force
+  // evaluation (the kernels' per-scene ratio), or that holds a non-finite state.
   std::vector<RetiredScene> overlap_failures(long step) const;
   std::vector<RetiredScene> nonfinite_failures() const;
   void fail_scenes(std::vector<RetiredScene> failures);  // retires them, or throws the first
   void check_ratios();  // the overlap limit, against the ratios in flags_host_
   void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
-  DeviceScalar flag_scalar(int k) const;
-  void bind_scatter();  // (re)makes the scatter views when the force arrays changed  // flags_.ratio[k] as a device scalar (a reduction's result)
-
+  DeviceScalar flag_scalar(int k) const;  // flags_.ratio[k] as a device scalar (a reduction's result)
+  void bind_scatter();  // (re)makes the scatter views when the force arrays changed
 
   SystemSpec spec_;
   SimOptions opt_;

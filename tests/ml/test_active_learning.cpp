@@ -10,6 +10,7 @@
 
 #include "ml/active_learning.hpp"
 #include "ml/error.hpp"
+#include "ml/standardizer.hpp"
 
 using namespace sievelab::ml;
 
@@ -19,6 +20,17 @@ Eigen::MatrixXd line(int n) {  // n points on [0, 1]
   Eigen::MatrixXd X(n, 1);
   for (int i = 0; i < n; ++i) X(i, 0) = static_cast<double>(i) / (n - 1);
   return X;
+}
+
+// A GPR with fixed hyperparameters (length 0.3, sigma_f 1, tiny noise) fitted to (X, y): its variance is
+// known in shape, so the tests can say where the picks must go.
+GaussianProcessRegressor fixed_gpr(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  GprOptions o;
+  o.optimize = false;
+  o.initial = Eigen::Vector3d(std::log(0.3), 0.0, std::log(1e-6));
+  GaussianProcessRegressor gpr(o);
+  gpr.fit(X, y);
+  return gpr;
 }
 
 // A 25 x 25 grid on the unit square with the class boundary a² + b = 0.8 (a curve across the square).
@@ -50,15 +62,9 @@ TEST(ActiveLearning, MaximinDesignStartsAtTheCentreAndSpreads) {
 TEST(ActiveLearning, PicksGoWhereTheVarianceIsLargestAndSpreadWithinARound) {
   const Eigen::MatrixXd pool = line(41);
   const std::vector<int> labelled = {0, 40};
-  Eigen::MatrixXd Xl(2, 1);
-  Xl << 0.0, 1.0;
-  Eigen::VectorXd yl(2);
-  yl << 0.0, 1.0;
-  GprOptions o;
-  o.optimize = false;
-  o.initial = Eigen::Vector3d(std::log(0.3), 0.0, std::log(1e-6));  // length 0.3, sigma_f 1, tiny noise
-  GaussianProcessRegressor gpr(o);
-  gpr.fit(Xl, yl);
+  const Eigen::MatrixXd Xl = take_rows(pool, labelled);
+  const Eigen::Vector2d yl(0.0, 1.0);
+  const GaussianProcessRegressor gpr = fixed_gpr(Xl, yl);
   const std::vector<int> picks = next_cases(gpr, Xl, yl, pool, labelled, 3, ActiveTask::regression);
   ASSERT_EQ(picks.size(), 3u);
   EXPECT_EQ(picks[0], 20);  // midway between the two known cases
@@ -75,15 +81,9 @@ TEST(ActiveLearning, PicksGoWhereTheVarianceIsLargestAndSpreadWithinARound) {
 TEST(ActiveLearning, PicksStayAwayFromWhereRunsFailed) {
   const Eigen::MatrixXd pool = line(41);
   const std::vector<int> labelled = {0, 20};
-  Eigen::MatrixXd Xl(2, 1);
-  Xl << 0.0, 0.5;
-  Eigen::VectorXd yl(2);
-  yl << 0.0, 1.0;
-  GprOptions o;
-  o.optimize = false;
-  o.initial = Eigen::Vector3d(std::log(0.3), 0.0, std::log(1e-6));
-  GaussianProcessRegressor gpr(o);
-  gpr.fit(Xl, yl);
+  const Eigen::MatrixXd Xl = take_rows(pool, labelled);
+  const Eigen::Vector2d yl(0.0, 1.0);
+  const GaussianProcessRegressor gpr = fixed_gpr(Xl, yl);
   // unaware, the first pick is the far end (x = 1), the largest variance
   EXPECT_EQ(next_cases(gpr, Xl, yl, pool, labelled, 1, ActiveTask::regression).front(), 40);
   // with x = 1 failed, no pick lies nearer to it than to the labelled cases (x <= 0.75, the midpoint)
