@@ -21,6 +21,7 @@ add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(analyses)
 target_link_libraries(sievelab_core PUBLIC sievelab_kernels sievelab_io sievelab_scene sievelab_analyses PRIVATE sievelab_warnings)
+sievelab_device_library(sievelab_core)  # OpenMPTarget: its kernels into the executables' GPU images
 # CPU builds that run where they are built may use the whole instruction set (AVX2, FMA) in the DEM
 # kernels, which are instantiated here. PRIVATE on purpose: Eigen's types change layout with -march
 # (AVX-512 alignment), so ml/ and everything linking it must keep the default flags. The integrator

@@ -23,3 +23,4 @@ target_include_directories(sievelab_superellipse PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_superellipse
   PUBLIC sievelab_kernels nlohmann_json::nlohmann_json sievelab_superellipse_scene
   PRIVATE PkgConfig::FFTW3 sievelab_io sievelab_warnings)
+sievelab_device_library(sievelab_superellipse)  # OpenMPTarget: its kernels into the executables' GPU images
