@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # sievelab set-up: Debian packages, Kokkos 3.4.01 from Debian's trilinos source, and the project build.
 #
-#   scripts/setup.sh [--backend serial|openmp|cuda] [--build-type Release|Debug] [--no-build]
+#   scripts/setup.sh [--backend serial|openmp|cuda|openmptarget] [--build-type Release|Debug] [--no-build]
+#                    [--target T ...]
 #
-# serial (default, CI)   build/         Kokkos Serial
-# openmp                 build-openmp/  Kokkos OpenMP + Serial
-# cuda                   build-cuda/    Kokkos CUDA (nvcc at /usr/local/cuda, sm_90) + Serial host space
+# serial (default, CI)   build/           Kokkos Serial
+# openmp                 build-openmp/    Kokkos OpenMP + Serial
+# cuda                   build-cuda/      Kokkos CUDA (nvcc at /usr/local/cuda, sm_90) + Serial host space
+# openmptarget           build-omptarget/ Kokkos OpenMPTarget (OpenMP offload, clang++-14, sm_90 through the
+#                                         ptxas/nvlink shim of scripts/kokkos-patches-openmptarget) + Serial
+# --target T builds only target T of the project (repeatable; default: everything).
 #
 # Everything is cached: the trilinos tarball under ${SIEVELAB_CACHE:-~/.cache/sievelab}, the Kokkos
 # source and install prefix under .deps/ (git-ignored). A second run only re-runs the incremental build.
@@ -15,18 +19,20 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BACKEND=serial
 BUILD_TYPE=Release
 DO_BUILD=1
+TARGETS=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --backend) BACKEND="${2:?--backend needs serial, openmp or cuda}"; shift 2 ;;
+    --backend) BACKEND="${2:?--backend needs serial, openmp, cuda or openmptarget}"; shift 2 ;;
     --backend=*) BACKEND="${1#--backend=}"; shift ;;
     --build-type) BUILD_TYPE="${2:?}"; shift 2 ;;
     --no-build) DO_BUILD=0; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --target) TARGETS+=(--target "${2:?--target needs a target name}"); shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-case "$BACKEND" in serial|openmp|cuda) ;; *)
-  echo "setup.sh: unknown backend '$BACKEND' (expected serial, openmp or cuda)" >&2; exit 2 ;;
+case "$BACKEND" in serial|openmp|cuda|openmptarget) ;; *)
+  echo "setup.sh: unknown backend '$BACKEND' (expected serial, openmp, cuda or openmptarget)" >&2; exit 2 ;;
 esac
 
 log() { printf '[setup] %s\n' "$*"; }
@@ -46,6 +52,8 @@ PACKAGES=(
   python3 python3-numpy python3-sklearn
   libopenmpi-dev openmpi-bin
 )
+# OpenMP offload: clang 14 and its libomp/libomptarget with the NVPTX device runtime (docs/openmp-offload.md)
+[ "$BACKEND" = openmptarget ] && PACKAGES+=(clang-14 libomp-14-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -123,6 +131,21 @@ case "$BACKEND" in
     KOPTS+=(-DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ENABLE_CUDA_CONSTEXPR=ON
             -DKokkos_ARCH_HOPPER90=ON
             -DCMAKE_CXX_COMPILER="$KSRC/bin/nvcc_wrapper" -DCUDAToolkit_ROOT="$CUDA_HOME") ;;
+  openmptarget)
+    # clang 14 knows no sm_90 and embeds an nvlink'ed cubin: it compiles the device code for sm_80
+    # (Kokkos_ARCH_AMPERE80 gives -Xopenmp-target -march=sm_80), and the shim's ptxas/nvlink (from CUDA 13)
+    # assemble and link that PTX for sm_90. No Kokkos patch is needed for this backend
+    # (scripts/kokkos-patches touch CUDA-only files and add HOPPER90). The same flags go to sievelab below.
+    CUDA_HOME=${CUDA_HOME:-/usr/local/cuda}
+    [ -x "$CUDA_HOME/bin/ptxas" ] || { echo "setup.sh: --backend openmptarget needs ptxas/nvlink at $CUDA_HOME/bin" >&2; exit 1; }
+    command -v clang++-14 >/dev/null || { echo "setup.sh: --backend openmptarget needs clang++-14" >&2; exit 1; }
+    SHIM="$DEPS/cuda-sm90-shim"
+    [ -x "$SHIM/bin/ptxas" ] && [ -x "$SHIM/bin/nvlink" ] ||
+      "$ROOT/scripts/kokkos-patches-openmptarget/make-cuda-sm90-shim.sh" "$SHIM" "$CUDA_HOME" >/dev/null
+    OMPT_FLAGS="--cuda-path=$SHIM -Wno-unknown-cuda-version"
+    OMPT_OPTS=(-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$OMPT_FLAGS"
+               -DCMAKE_EXE_LINKER_FLAGS="$OMPT_FLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$OMPT_FLAGS")
+    KOPTS+=(-DKokkos_ENABLE_OPENMPTARGET=ON -DKokkos_ARCH_AMPERE80=ON "${OMPT_OPTS[@]}") ;;
 esac
 KOPT_HASH=$(printf '%s\n' "${KOPTS[@]}" "$PATCH_HASH" | sha1sum | cut -c1-12)
 if [ ! -f "$KPREFIX/.sievelab-stamp-$KOPT_HASH" ]; then
@@ -138,15 +161,18 @@ fi
 
 # ---------------------------------------------------------------- 4. the project
 [ $DO_BUILD -eq 1 ] || { log "Kokkos ($BACKEND) is in $KPREFIX"; exit 0; }
-case "$BACKEND" in serial) BDIR="$ROOT/build" ;; *) BDIR="$ROOT/build-$BACKEND" ;; esac
+case "$BACKEND" in serial) BDIR="$ROOT/build" ;; openmptarget) BDIR="$ROOT/build-omptarget" ;; *) BDIR="$ROOT/build-$BACKEND" ;; esac
 POPTS=(-DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DKokkos_ROOT="$KPREFIX" -DSIEVELAB_BACKEND="$BACKEND")
-# CPU builds run where they are built: use the whole instruction set (FMA, AVX2). CUDA binaries travel to
-# the GPU machine, whose CPU may differ, so they stay generic.
-[ "$BACKEND" = cuda ] || POPTS+=(-DSIEVELAB_NATIVE=ON)
+# CPU builds run where they are built: use the whole instruction set (FMA, AVX2). CUDA and OpenMPTarget
+# binaries travel to the GPU machine, whose CPU may differ, so they stay generic.
+case "$BACKEND" in cuda|openmptarget) ;; *) POPTS+=(-DSIEVELAB_NATIVE=ON) ;; esac
 # CUDA: g++ stays the compiler; Kokkos's installed launcher sends only the targets that link Kokkos::kokkos
 # through nvcc_wrapper (ml/ and toml++ code never see nvcc).
 [ "$BACKEND" = cuda ] && POPTS+=(-DCMAKE_CXX_COMPILER=g++)
+# OpenMPTarget: the whole project goes through clang 14 with the shim (Kokkos's exported flags add
+# -fopenmp-targets=nvptx64-nvidia-cuda only to the targets that link Kokkos::kokkos).
+[ "$BACKEND" = openmptarget ] && POPTS+=(-DCMAKE_C_COMPILER=clang-14 "${OMPT_OPTS[@]}")
 log "building sievelab ($BACKEND, $BUILD_TYPE) in $BDIR"
 cmake -S "$ROOT" -B "$BDIR" "${POPTS[@]}" >/dev/null
-cmake --build "$BDIR" -j "$JOBS"
+cmake --build "$BDIR" -j "$JOBS" "${TARGETS[@]}"
 log "done: $BDIR/sievelab"
