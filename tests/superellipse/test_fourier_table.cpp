@@ -133,7 +133,8 @@ TEST_F(ThesisShapeTable, SymmetryReducedLookupEqualsFullGrid) {
                                                    {270.25 * deg, 359.9 * deg}};
   for (int c = 0; c < 4000; ++c) angles.push_back({U(rng), U(rng)});
   double worst_h_n0 = 0.0, worst_n1 = 0.0, mean_n1 = 0.0;
-  for (const auto& [theta, phi] : angles) {
+  for (const auto& angle : angles) {
+    const double theta = angle.first, phi = angle.second;  // not a structured binding: clang < 16 cannot capture one
     const se::OverlapParameters r = se::table_overlap_parameters(tv, theta, phi);
     auto full_at = [&](const std::vector<double>& X) { return se::interpolate_table(X.data(), full.n, theta, phi); };
     worst_h_n0 = std::max({worst_h_n0, std::fabs(r.h_max - full_at(full.h_max)), std::fabs(r.n0.x - full_at(full.n0x)),
