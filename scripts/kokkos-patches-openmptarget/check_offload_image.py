@@ -10,7 +10,8 @@
    cuModuleGetFunction / cuModuleGetGlobal, and one missing entry makes the whole image fail to load
    ("Loading '...' Failed", then "Unable to generate entries table"). This is what happens when a static
    library's kernels are left out of the device link (see sievelab_device_library in CMakeLists.txt).
---extract writes the first image to FILE (for a plugin check). Exit 0 when both hold, 1 otherwise.
+--extract writes the first image to FILE (for a plugin check). Exit 0 when both hold, 1 otherwise, 2 for an
+executable without offload code.
 No cuobjdump is needed: this reads the ELF structures itself.
 """
 import argparse
@@ -95,8 +96,11 @@ def main():
         pos, _, size = imgs[0]
         open(args.extract, 'wb').write(data[pos: pos + size])
     names = entry_names(data)
+    if not imgs and not names:
+        print(f'{args.exe}: no offload code (host only)')
+        return 2
     missing = [n for n in names if n not in symbols]
-    ok &= bool(names) and not missing
+    ok &= not missing  # an image with no entries (host code that launches no kernel) loads too
     desc = ', '.join(f'sm_{sm} {size} B' for _, sm, size in imgs) or 'none'
     print(f'{args.exe}: device images: {desc}; {len(names)} offload entries, {len(names) - len(missing)} '
           f'in the image{"" if not missing else f", {len(missing)} MISSING"} -> {"ok" if ok else "NOT LOADABLE"}')
