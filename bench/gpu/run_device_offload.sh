@@ -26,6 +26,7 @@ BUDGET=${OFFLOAD_BUDGET_S:-380}
 TESTS_TIMEOUT=${OFFLOAD_TESTS_TIMEOUT:-140}
 SETTLE_SPECS=${OFFLOAD_SETTLE_SPECS:-"100000:2000:45 1000000:600:75"}   # N:STEPS:timeout (OpenMPTarget)
 CUDA_TIMEOUT=${OFFLOAD_CUDA_TIMEOUT:-20}
+SETTLE_ARGS=${OFFLOAD_SETTLE_ARGS:-dense}   # bench_settle's options after N STEPS (e.g. "dense mixed")
 # for a dry run of this script without a GPU: OFFLOAD_POLICY=DISABLED (host fallback), OFFLOAD_GTEST_FILTER
 POLICY=${OFFLOAD_POLICY:-MANDATORY}
 GTEST_FILTER=${OFFLOAD_GTEST_FILTER:-*}
@@ -163,7 +164,8 @@ fi
 settle() {  # settle NAME TIMEOUT BIN LIBS N STEPS [ENV...]
   local name=$1 limit=$2 bin=$3 libs=$4 n=$5 steps=$6
   shift 6
-  run_step "$name" "$limit" "$RTROOT/$name.json" LD_LIBRARY_PATH="$libs" "$@" -- "$bin" "$n" "$steps" dense
+  # shellcheck disable=SC2086  # SETTLE_ARGS: several words
+  run_step "$name" "$limit" "$RTROOT/$name.json" LD_LIBRARY_PATH="$libs" "$@" -- "$bin" "$n" "$steps" $SETTLE_ARGS
   grep '^{' "$RTROOT/$name.json" >> "$OUT/settle.jsonl"
 }
 if [ $OMPT_OK -eq 1 ]; then
