@@ -90,7 +90,11 @@ run_step() {
 OMPT_OK=1
 RT="$RTROOT/offload-runtime"
 TARBALL="$TRAVEL/offload-runtime.tar.xz"
-if [ -f "$TARBALL" ] && tar -C "$RTROOT" -xJf "$TARBALL" 2>> "$LOGS"; then
+unpack() {  # tar's -J needs the xz program; Python's tarfile (lzma) does without it
+  tar -C "$RTROOT" -xJf "$TARBALL" 2>> "$LOGS" ||
+    python3 -c 'import sys, tarfile; tarfile.open(sys.argv[1]).extractall(sys.argv[2])' "$TARBALL" "$RTROOT" 2>> "$LOGS"
+}
+if [ -f "$TARBALL" ] && unpack; then
   note "unpacked $TARBALL ($(stat -c %s "$TARBALL") bytes) into $RTROOT"
   cat "$RT/MANIFEST.txt" >> "$LOGS" 2>/dev/null
 else
