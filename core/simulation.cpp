@@ -501,7 +501,7 @@ void Simulation::compute_forces(double history_dt) {
     force_scatter_.reset_except(s_.force);
     torque_scatter_.reset_except(s_.torque);
   }
-  PairForceKernel pk;
+  PairForceData pk;
   pk.x = s_.x;
   pk.v = s_.v;
   pk.w = s_.w;
@@ -520,7 +520,12 @@ void Simulation::compute_forces(double history_dt) {
   pk.scene = s_.scene_id;
   pk.scene_ratio = scene_ratio_;
   pk.limit = opt_.max_overlap_ratio;
-  reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", pk, np_, friction_, rolling_, flag_scalar(0));
+  if (opt_.precision == Precision::Mixed)
+    reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk}, np_,
+                                                   friction_, rolling_, flag_scalar(0));
+  else
+    reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", PairForceKernel{pk}, np_, friction_, rolling_,
+                                           flag_scalar(0));
   Kokkos::Experimental::contribute(s_.force, force_scatter_);
   Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
   profile_.mark(StepProfile::PairForces);

@@ -15,6 +15,10 @@ namespace sievelab {
 class ArchiveWriter;
 class ArchiveReader;
 
+// Precision of the pair-contact force arithmetic (pair_forces.hpp): Double, or Mixed (FP32 force law and
+// history update, FP64 positions, overlaps and sums; issue 9 §2). Walls and the integrator are FP64 in both.
+enum class Precision : int { Double = 0, Mixed = 1 };
+
 struct SimOptions {
   double dt = 0;             // 0: the rule dt = 0.1·sqrt(m/k) (chapter 3.2.1)
   bool force_dt = false;     // accept dt above 3× the rule
@@ -40,6 +44,7 @@ struct SimOptions {
   // on as they would have (they never interact with it). Off, or when every scene still running fails at
   // once, or in a world of one scene, the failure throws SimulationError as before.
   bool retire_failed_scenes = false;
+  Precision precision = Precision::Double;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have

@@ -27,21 +27,23 @@ KOKKOS_INLINE_FUNCTION double hertz_constant(const PairCoeffs& c, double r_eff) 
 
 // Magnitude of the normal force along n (positive = repulsive), clamped at zero.
 // delta > 0 overlap, vn = (v_i − v_j)·n with n pointing from j to i (negative while approaching).
-KOKKOS_INLINE_FUNCTION double normal_force(const PairCoeffs& c, double r_eff, double m_eff, double delta,
-                                           double vn) {
+// Real = double everywhere except the mixed-precision pair kernel (Real = float, pair_forces.hpp).
+template <class Real>
+KOKKOS_INLINE_FUNCTION Real normal_force(const PairCoeffs& c, Real r_eff, Real m_eff, Real delta, Real vn) {
+  const Real e_eff = static_cast<Real>(c.e_eff);
   // √R̄·δ^½ = √(R̄δ): one square root serves the elastic term and both damping laws
-  const double sqrt_rd = Kokkos::Experimental::sqrt(r_eff * delta);
-  const double elastic = (2.0 / 3.0) * c.e_eff * delta * sqrt_rd;  // K δ^1.5
-  double damping;
+  const Real sqrt_rd = Kokkos::Experimental::sqrt(r_eff * delta);
+  const Real elastic = Real(2.0 / 3.0) * e_eff * delta * sqrt_rd;  // K δ^1.5
+  Real damping;
   if (c.damping == static_cast<int>(DampingLaw::Tsuji)) {
     // Eq. 3.3: γn·(m*·(3E/(1−σ²))·√R̄·δ^½)^½·(V·n)
-    damping = c.gamma_n * Kokkos::Experimental::sqrt(m_eff * 3.0 * c.e_eff * sqrt_rd) * vn;
+    damping = static_cast<Real>(c.gamma_n) * Kokkos::Experimental::sqrt(m_eff * Real(3.0) * e_eff * sqrt_rd) * vn;
   } else {
     // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
-    damping = c.gamma_n * c.e_eff * sqrt_rd * vn;
+    damping = static_cast<Real>(c.gamma_n) * e_eff * sqrt_rd * vn;
   }
-  const double fn = elastic - damping;
-  return fn > 0.0 ? fn : 0.0;
+  const Real fn = elastic - damping;
+  return fn > Real(0) ? fn : Real(0);
 }
 
 // Elastic energy stored in a Hertz contact, ∫K δ^1.5 dδ = (2/5) K δ^2.5 (energy observer).
@@ -52,43 +54,49 @@ KOKKOS_INLINE_FUNCTION double hertz_energy(const PairCoeffs& c, double r_eff, do
 // Tangential force of Eq. 4.4 from the tangential displacement ξ (history), updated in place:
 // ξ is first rotated onto the current tangent plane (magnitude kept), then advanced by vt·dt, and capped at
 // ξs,max when sliding. Returns the force on particle i.
-KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const PairCoeffs& c, double fn, double delta, Vec3 n, Vec3 vt,
-                                             double dt, Vec3& xi) {
+template <class Real>
+KOKKOS_INLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn, Real delta, Vec3T<Real> n,
+                                                    Vec3T<Real> vt, Real dt, Vec3T<Real>& xi) {
   // rotate the stored displacement onto the tangent plane, keeping its length
-  const double len0_2 = dot(xi, xi);
-  if (len0_2 > 0.0) {
-    const double xn = dot(xi, n);
-    const double len1_2 = len0_2 - xn * xn;
+  const Real len0_2 = dot(xi, xi);
+  if (len0_2 > Real(0)) {
+    const Real xn = dot(xi, n);
+    const Real len1_2 = len0_2 - xn * xn;
     xi = xi - xn * n;
     // scale by (1 − q)^−½, q = ξn²/|ξ|²: the series to q² is exact to round-off for the q < 1e-4 of normal
     // rotation between steps; a large rotation takes the square root
-    const double q = xn * xn / len0_2;
-    if (q < 1e-4) {
-      xi = (1.0 + q * (0.5 + 0.375 * q)) * xi;
-    } else if (len1_2 > 0.0) {
+    const Real q = xn * xn / len0_2;
+    if (q < Real(1e-4)) {
+      xi = (Real(1) + q * (Real(0.5) + Real(0.375) * q)) * xi;
+    } else if (len1_2 > Real(0)) {
       xi = Kokkos::Experimental::sqrt(len0_2 / len1_2) * xi;
     }
   }
   xi = xi + dt * vt;
-  const double xi_len2 = dot(xi, xi);
-  const double xi_max = c.mu_s * c.shear_ratio * delta;  // Eq. 4.4
-  if (xi_len2 <= 0.0 || xi_max <= 0.0 || fn <= 0.0) return {0.0, 0.0, 0.0};
-  const double len = Kokkos::Experimental::sqrt(xi_len2);
-  const double inv = 1.0 / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
+  const Real xi_len2 = dot(xi, xi);
+  const Real mu_s = static_cast<Real>(c.mu_s);
+  const Real xi_max = mu_s * static_cast<Real>(c.shear_ratio) * delta;  // Eq. 4.4
+  if (xi_len2 <= Real(0) || xi_max <= Real(0) || fn <= Real(0)) return {Real(0), Real(0), Real(0)};
+  const Real len = Kokkos::Experimental::sqrt(xi_len2);
+  const Real inv = Real(1) / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
   if (len >= xi_max) {  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
-    const Vec3 dir = (xi_max * inv) * xi;
+    const Vec3T<Real> dir = (xi_max * inv) * xi;
     xi = xi_max * dir;
-    return (-c.mu_s * fn) * dir;
+    return (-mu_s * fn) * dir;
   }
-  const double one_minus = 1.0 - xi_len2 * inv;
-  const double magnitude = c.mu_s * fn * (1.0 - one_minus * Kokkos::Experimental::sqrt(one_minus));
+  // 1 − |ξ|/ξmax, at least 0: just below sliding, rounding can put len²·inv above 1 although len < ξmax (seen in
+  // FP32, where a negative value under the square root gave NaN)
+  Real one_minus = Real(1) - xi_len2 * inv;
+  if (one_minus < Real(0)) one_minus = Real(0);
+  const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));
   return (-magnitude * xi_max * inv) * xi;
 }
 
 // Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂
 // (ω·(1/|ω|), zero when the particle does not spin; the kick-drift kernel keeps 1/|ω| per particle).
-KOKKOS_INLINE_FUNCTION Vec3 rolling_torque(const PairCoeffs& c, double r, double fn, Vec3 w_hat) {
-  return (-c.mu_r * r * fn) * w_hat;
+template <class Real>
+KOKKOS_INLINE_FUNCTION Vec3T<Real> rolling_torque(const PairCoeffs& c, Real r, Real fn, Vec3T<Real> w_hat) {
+  return (-static_cast<Real>(c.mu_r) * r * fn) * w_hat;
 }
 
 }  // namespace sievelab

@@ -15,8 +15,8 @@ struct TagPair {};
 
 using ScatterVec = Kokkos::Experimental::ScatterView<double* [3], VecView::array_layout, DeviceType>;
 
-struct PairForceKernel {
-  using value_type = double;  // the reduced largest overlap ratio
+// The views and parameters of the pair kernel, whatever the precision of its force arithmetic.
+struct PairForceData {
   VecView x, v, w;
   ScalarView w_inv_norm;
   ScalarView radius, mass;
@@ -33,6 +33,16 @@ struct PairForceKernel {
   IntView scene;
   ScalarView scene_ratio;
   double limit = 1e300;
+};
+
+// Real = double: everything in FP64. Real = float (SimOptions::precision = Mixed): positions, the
+// separation, the distance and the overlap δ = R_i + R_j − |d| stay FP64 (δ is a small difference of
+// large numbers); the force law, the history update and the per-particle sums run in FP32, and the sums
+// are added to the FP64 force and torque arrays. The history is kept in FP64 between steps.
+template <class Real>
+struct PairForceKernelT : PairForceData {
+  using value_type = double;  // the reduced largest overlap ratio
+  using V = Vec3T<Real>;
 
   // Reduces the largest overlap relative to the smaller diameter (stability monitor).
   template <bool Friction, bool Rolling>
@@ -40,12 +50,12 @@ struct PairForceKernel {
     auto fa = force.access();
     auto ta = torque.access();
     const Vec3 xi = load(x, i);
-    const Vec3 vi = load(v, i);
-    const Vec3 wi = load(w, i);
+    const V vi = convert<Real>(load(v, i));
+    const V wi = convert<Real>(load(w, i));
     const double ri = radius(i), mi = mass(i);
     const int mat_i = material(i);
-    const Vec3 wi_hat = w_inv_norm(i) * wi;
-    Vec3 fi{0, 0, 0}, ti{0, 0, 0};
+    const V wi_hat = static_cast<Real>(w_inv_norm(i)) * wi;
+    V fi{0, 0, 0}, ti{0, 0, 0};
     const int count = nnum(i);
     for (int s = 0; s < count; ++s) {
       const int j = neigh(i, s);
@@ -60,46 +70,49 @@ struct PairForceKernel {
         continue;
       }
       const double dist = Kokkos::Experimental::sqrt(dist2);
-      const Vec3 n = (1.0 / dist) * d;
       const double delta = rsum - dist;
       const double dmin = 2.0 * (ri < rj ? ri : rj);
       if (delta > max_ratio * dmin) max_ratio = delta / dmin;
       if (delta > limit * dmin) Kokkos::atomic_fetch_max(&scene_ratio(scene(i)), delta / dmin);
+      const V n = convert<Real>((1.0 / dist) * d);
       const double mj = mass(j);
       const double inv = 1.0 / (rsum * (mi + mj));  // one division for both reduced quantities
-      const double r_eff = ri * rj * (mi + mj) * inv;
-      const double m_eff = mi * mj * rsum * inv;
+      const Real r_eff = static_cast<Real>(ri * rj * (mi + mj) * inv);
+      const Real m_eff = static_cast<Real>(mi * mj * rsum * inv);
       const PairCoeffs c = coeffs(mat_i, material(j));
-      const Vec3 vj = load(v, j);
-      const Vec3 wj = load(w, j);
+      const V vj = convert<Real>(load(v, j));
+      const V wj = convert<Real>(load(w, j));
+      const Real ri_r = static_cast<Real>(ri), rj_r = static_cast<Real>(rj);
       // relative velocity of the contact points (contact point at −R_i·n from i and +R_j·n from j)
-      const Vec3 vrel = (vi - vj) - cross(ri * wi + rj * wj, n);
-      const double vn = dot(vrel, n);
-      const double fn = normal_force(c, r_eff, m_eff, delta, vn);
-      Vec3 fij = fn * n;
-      Vec3 tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
+      const V vrel = (vi - vj) - cross(ri_r * wi + rj_r * wj, n);
+      const Real vn = dot(vrel, n);
+      const Real fn = normal_force(c, r_eff, m_eff, static_cast<Real>(delta), vn);
+      V fij = fn * n;
+      V tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
       if (Friction) {
-        const Vec3 vt = vrel - vn * n;
-        Vec3 xs = load(hist, i, s);
-        const Vec3 ft = tangential_force(c, fn, delta, n, vt, dt, xs);
-        store(hist, i, s, xs);
+        const V vt = vrel - vn * n;
+        V xs = convert<Real>(load(hist, i, s));
+        const V ft = tangential_force(c, fn, static_cast<Real>(delta), n, vt, static_cast<Real>(dt), xs);
+        store(hist, i, s, convert<double>(xs));
         fij = fij + ft;
-        tij = -1.0 * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
+        tij = Real(-1) * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
       }
-      Vec3 ti_c = ri * tij;
-      Vec3 tj_c = rj * tij;
+      V ti_c = ri_r * tij;
+      V tj_c = rj_r * tij;
       if (Rolling) {
-        ti_c = ti_c + rolling_torque(c, ri, fn, wi_hat);
-        tj_c = tj_c + rolling_torque(c, rj, fn, w_inv_norm(j) * wj);
+        ti_c = ti_c + rolling_torque(c, ri_r, fn, wi_hat);
+        tj_c = tj_c + rolling_torque(c, rj_r, fn, static_cast<Real>(w_inv_norm(j)) * wj);
       }
       fi = fi + fij;
       ti = ti + ti_c;
-      add_to(fa, j, -1.0 * fij);
-      add_to(ta, j, tj_c);
+      add_to(fa, j, convert<double>(Real(-1) * fij));
+      add_to(ta, j, convert<double>(tj_c));
     }
-    add_to(fa, i, fi);
-    add_to(ta, i, ti);
+    add_to(fa, i, convert<double>(fi));
+    add_to(ta, i, convert<double>(ti));
   }
 };
+
+using PairForceKernel = PairForceKernelT<double>;
 
 }  // namespace sievelab

@@ -18,18 +18,44 @@ using HistoryView = View<double** [3]>;  // tangential displacement per (particl
 // One double in device memory, e.g. where a reduction leaves its result without the host waiting for it.
 using DeviceScalar = Kokkos::View<double, MemSpace>;
 
-struct Vec3 {
-  double x, y, z;
+// A 3-vector of doubles (state, walls, observers) or of floats (the mixed-precision force arithmetic of
+// TagPrecision<float>, pair_forces.hpp).
+template <class T>
+struct Vec3T {
+  T x, y, z;
 };
+using Vec3 = Vec3T<double>;
+using Vec3f = Vec3T<float>;
 
-KOKKOS_INLINE_FUNCTION Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-KOKKOS_INLINE_FUNCTION Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-KOKKOS_INLINE_FUNCTION Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-KOKKOS_INLINE_FUNCTION double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-KOKKOS_INLINE_FUNCTION Vec3 cross(Vec3 a, Vec3 b) {
+template <class T>
+KOKKOS_INLINE_FUNCTION Vec3T<T> operator+(Vec3T<T> a, Vec3T<T> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION Vec3T<T> operator-(Vec3T<T> a, Vec3T<T> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION Vec3T<T> operator*(T s, Vec3T<T> a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T dot(Vec3T<T> a, Vec3T<T> b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION Vec3T<T> cross(Vec3T<T> a, Vec3T<T> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-KOKKOS_INLINE_FUNCTION double norm(Vec3 a) { return Kokkos::Experimental::sqrt(dot(a, a)); }
+template <class T>
+KOKKOS_INLINE_FUNCTION T norm(Vec3T<T> a) {
+  return Kokkos::Experimental::sqrt(dot(a, a));
+}
+// Conversion between the precisions (identity for double).
+template <class To, class From>
+KOKKOS_INLINE_FUNCTION Vec3T<To> convert(Vec3T<From> a) {
+  return {static_cast<To>(a.x), static_cast<To>(a.y), static_cast<To>(a.z)};
+}
 
 // A solid sphere: moment of inertia I = 2/5 m R², kinetic energy ½ m v² + ½ I ω².
 KOKKOS_INLINE_FUNCTION double sphere_inertia(double m, double r) { return 0.4 * m * r * r; }

@@ -21,7 +21,12 @@ add_executable(sievelab_dem_tests
 )
 target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)
-gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES LABELS dem)
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_fp64
+                     PROPERTIES LABELS dem)
+# The same suite with the FP32 pair-force arithmetic (SimOptions::precision = Mixed, tests/dem/helpers.hpp):
+# mixed precision is offered only where every physics bound still holds.
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_mixed
+                     TEST_PREFIX mixed. PROPERTIES LABELS "dem;mixed" ENVIRONMENT SIEVELAB_TEST_PRECISION=mixed)
 
 configure_file(common/source_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tests/common/source_paths.hpp @ONLY)
 set(SIEVELAB_TEST_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -19,15 +19,27 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
-                         "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n");
+                         "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
+                         "  mixed: FP32 pair-force arithmetic (SimOptions::precision = Mixed); default FP64\n");
     return 2;
   }
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
-  const bool dense = argc > 3 && std::string(argv[3]) == "dense";
+  bool dense = false, mixed = false;
+  for (int a = 3; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "dense") dense = true;
+    else if (arg == "mixed") mixed = true;
+    else {
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed)\n", argv[a]);
+      return 2;
+    }
+  }
+  sievelab::SimOptions opt;
+  opt.precision = mixed ? sievelab::Precision::Mixed : sievelab::Precision::Double;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -37,7 +49,7 @@ int main(int argc, char** argv) {
   }
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  sievelab::Simulation sim(sievelab::settle_scene(sp));  // the spec moved in: no second copy of the particles
+  sievelab::Simulation sim(sievelab::settle_scene(sp), opt);  // the spec moved in: no second copy of the particles
   Kokkos::fence();
   const auto t1 = clock::now();
   const long first = steps - steps / 4;
@@ -61,6 +73,7 @@ int main(int argc, char** argv) {
   j["backend"] = sievelab::ExecSpace::name();
   j["threads"] = sievelab::ExecSpace::concurrency();
   j["n"] = n;
+  j["precision"] = mixed ? "mixed (FP32 pair forces)" : "FP64";
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
   j["box_side_m"] = sp.side;
   j["steps"] = steps;

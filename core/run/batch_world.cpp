@@ -63,6 +63,7 @@ BatchWorld make_batch_world(const std::vector<const SceneSpec*>& scenes) {
     b.options.r_max = std::max(b.options.r_max, o.r_max);
     b.options.dt_rule = std::min(b.options.dt_rule, o.dt_rule);
     b.options.force_dt = b.options.force_dt || o.force_dt;
+    if (o.precision == Precision::Double) b.options.precision = Precision::Double;  // one kernel: FP64 if any asks
     b.options.max_overlap_ratio = std::max(b.options.max_overlap_ratio, o.max_overlap_ratio);
     if (o.rebuild_join >= 0)  // the smallest one a scene sets; the backend's default where none does
       b.options.rebuild_join = b.options.rebuild_join < 0 ? o.rebuild_join : std::min(b.options.rebuild_join, o.rebuild_join);

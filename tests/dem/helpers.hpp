@@ -2,12 +2,25 @@
 // Small systems shared by the DEM tests. References are computed in the tests from closed forms, never from
 // the engine.
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 
 #include "core/simulation.hpp"
 
 namespace sievelab::test {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The options every DEM test runs with: FP64, or with SIEVELAB_TEST_PRECISION=mixed the FP32 pair-force
+// arithmetic (ctest runs the suite both ways: the physics bounds must hold in mixed precision too, issue 9).
+inline SimOptions test_options() {
+  SimOptions o;
+  const char* p = std::getenv("SIEVELAB_TEST_PRECISION");
+  if (p && std::strcmp(p, "mixed") == 0) o.precision = Precision::Mixed;
+  else if (p && std::strcmp(p, "double") != 0) throw std::runtime_error("SIEVELAB_TEST_PRECISION must be double or mixed");
+  return o;
+}
 
 struct Props {
   double radius = 1e-3, density = 2500, E = 1e7, poisson = 0.3;

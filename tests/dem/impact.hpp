@@ -22,7 +22,7 @@ inline ImpactResult run_impact(const Props& p, double v0, bool wall) {
     s.add_particle(sphere(p, {-p.radius - 0.5 * gap, 0, 0}, {0.5 * v0, 0, 0}));
     s.add_particle(sphere(p, {p.radius + 0.5 * gap, 0, 0}, {-0.5 * v0, 0, 0}));
   }
-  SimOptions o;
+  SimOptions o = test_options();
   o.warn = false;
   Simulation sim(s, o);
   auto overlap = [&](const HostSnapshot& h) {

@@ -12,6 +12,7 @@
 #include "core/scenes/settle.hpp"
 #include "core/simulation.hpp"
 #include "tests/common/backend.hpp"
+#include "tests/dem/helpers.hpp"
 
 using namespace sievelab;
 
@@ -55,7 +56,7 @@ struct SceneARun {
 // Scene A (jitter 0.1 mm, A = 0.5 mm at 40 Hz) alone, for `steps` steps, spheres added at steps / 2.
 SceneARun alone(long steps) {
   SystemSpec s = one_scene(1e-4, 5e-4, 40);
-  Simulation sim(s);
+  Simulation sim(s, test::test_options());
   sim.step(steps / 2);
   sim.add_particles(late_spheres(0, 0.0));
   sim.step(steps - steps / 2);
@@ -91,7 +92,7 @@ SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join =
       world.add_wall(w);
     }
   }
-  SimOptions opt;
+  SimOptions opt = test::test_options();
   opt.keep_spare_buffers = keep_spare_buffers;
   opt.rebuild_join = rebuild_join;
   opt.retire_failed_scenes = retire;

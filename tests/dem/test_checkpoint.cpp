@@ -51,7 +51,7 @@ SystemSpec vibrated_settle(int n) {
 }  // namespace
 
 TEST(DynamicParticles, AddKeepsHistoryAndContinuesTags) {
-  Simulation sim(settle_scene([] { SettleParams p; p.n = 200; p.side = 0.012; return p; }()));
+  Simulation sim(settle_scene([] { SettleParams p; p.n = 200; p.side = 0.012; return p; }()), test::test_options());
   sim.step(4000);
   const PairHistory before = pair_history(sim);
   ASSERT_GT(before.size(), 50u) << "the settled bed should have sliding contacts with history";
@@ -78,7 +78,7 @@ TEST(DynamicParticles, SinkRemovesRecordsAndKeepsTheRest) {
   SettleParams p;
   p.n = 200;
   p.side = 0.012;
-  Simulation sim(settle_scene(p));
+  Simulation sim(settle_scene(p), test::test_options());
   sim.step(4000);
   // two extra particles high above the bed; a sink above z = 0.05 takes them
   ParticleSpec q;
@@ -118,7 +118,7 @@ TEST(DynamicParticles, WallsAndSinksSelectClasses) {
   b.class_id = 1;
   s.add_particle(a);
   s.add_particle(b);
-  Simulation sim(s);
+  Simulation sim(s, test::test_options());
   Sink below;
   below.below = -0.02;
   below.class_mask = 1u << 1;
@@ -176,7 +176,7 @@ std::array<double, 3> max_difference(const HostSnapshot& a, const HostSnapshot& 
 // disturbance at the checkpoint's moment carries by the end.
 template <class Change>
 HostSnapshot run_changed_at_2000(const SystemSpec& spec, Change change) {
-  Simulation sim(spec);
+  Simulation sim(spec, test::test_options());
   run_events(sim, 0, 2000);
   change(sim);
   run_events(sim, 2000, 5000);
@@ -194,14 +194,14 @@ void nudge_velocities(Simulation& sim) {
 
 TEST(Checkpoint, RestartContinuesExactly) {
   const SystemSpec spec = vibrated_settle(240);
-  Simulation ref(spec);
+  Simulation ref(spec, test::test_options());
   run_events(ref, 0, 2000);
   ArchiveWriter w;
   ref.save_state(w);
   const std::string bytes = w.bytes();
   run_events(ref, 2000, 5000);
 
-  Simulation restarted(spec);
+  Simulation restarted(spec, test::test_options());
   restarted.load_state(ArchiveReader(bytes, "test checkpoint"));
   EXPECT_EQ(restarted.steps(), 2000);
   run_events(restarted, 2000, 5000);
@@ -233,6 +233,10 @@ TEST(Checkpoint, RestartContinuesExactly) {
 // What the tolerance above must tell apart: a restart that forgot the tangential history moves the bed
 // far more than round-off does.
 TEST(Checkpoint, LostHistoryIsFarAboveRoundOff) {
+  // In mixed precision FP32 rounding alone decorrelates this vibrated bed within the 3000 steps as much as a
+  // lost history does (both 4.5e-6 m in position on Serial): there is nothing for the bound to tell apart.
+  if (test::test_options().precision == Precision::Mixed)
+    GTEST_SKIP() << "FP32 round-off moves this bed as much as a lost history (issue 9, mixed precision)";
   const SystemSpec spec = vibrated_settle(240);
   const HostSnapshot ref = run_changed_at_2000(spec, [](Simulation&) {});
   const auto roundoff = max_difference(ref, run_changed_at_2000(spec, nudge_velocities));
@@ -242,14 +246,14 @@ TEST(Checkpoint, LostHistoryIsFarAboveRoundOff) {
 }
 
 TEST(Checkpoint, RejectsAnotherScene) {
-  Simulation a(vibrated_settle(100));
+  Simulation a(vibrated_settle(100), test::test_options());
   ArchiveWriter w;
   a.save_state(w);
   SettleParams p;
   p.n = 100;
   p.side = 0.012;
   p.diameter = 0.0015;  // different dt rule and cut-off
-  Simulation b(settle_scene(p));
+  Simulation b(settle_scene(p), test::test_options());
   EXPECT_THROW(b.load_state(ArchiveReader(w.bytes(), "x")), InputError);
   EXPECT_THROW(ArchiveReader("not an archive", "file.ckpt"), InputError);
 }

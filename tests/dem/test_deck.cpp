@@ -168,7 +168,7 @@ TEST(DeckContact, ASphereDroppedOnAnApertureSettlesOnTheRims) {
   s.add_wall(deck_wall(g, 0));
   const double a_c = 0.5 * kW + 0.5 * kA, s_c = g.first_s + 2 * g.pitch_s() + 0.5 * kA;
   s.add_particle(sphere(p, {a_c + 1e-4, s_c - 2e-4, 3e-3}));
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   const long n = static_cast<long>(0.3 / sim.dt());
   sim.step(n);
   const auto h = sim.snapshot();
@@ -210,7 +210,7 @@ double untouched_fraction(double d, double phi, double thickness, int n, std::ui
     q.scene_id = i;  // one sphere per scene: they never meet
     s.add_particle(q);
   }
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   // fall until a free sphere is 5 mm below the bottom face
   const double drop = (h0 + thickness + 5e-3) / std::cos(phi) + d;
   sim.step(static_cast<long>(std::sqrt(2 * drop / 9.81) / sim.dt()) + 1);

@@ -41,7 +41,7 @@ TEST(Energy, ElasticGasConservesEnergyOver1e5Steps) {
     placed.push_back(c);
     s.add_particle(sphere(p, c, {vel(rng), vel(rng), vel(rng)}));
   }
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   const double e0 = sim.kinetic_energy() + sim.elastic_energy();
   double worst = 0;
   for (int block = 0; block < 100; ++block) {

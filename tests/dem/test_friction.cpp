@@ -27,7 +27,7 @@ InclineRun run_incline(double theta, double mu, double duration) {
   // start at the static overlap δ0 = (m g cos θ / K)^(2/3) so that the normal force is balanced
   const double d0 = std::pow(mass(p) * g * std::cos(theta) / hertz_K(p, p.radius), 2.0 / 3.0);
   s.add_particle(sphere(p, {0, 0, p.radius - d0}));
-  SimOptions o;
+  SimOptions o = test_options();
   o.lock_rotation = true;
   Simulation sim(s, o);
   const long n = static_cast<long>(duration / sim.dt());
@@ -72,7 +72,7 @@ TEST(Friction, TangentialForceIsContinuousAcrossAForcedRebuild) {
   SettleParams sp;
   sp.n = 400;
   sp.side = 0.012;
-  Simulation sim(settle_scene(sp));
+  Simulation sim(settle_scene(sp), test_options());
   sim.step(static_cast<long>(0.08 / sim.dt()));
   sim.evaluate_forces();
   const HostSnapshot before = sim.snapshot();
@@ -90,7 +90,10 @@ TEST(Friction, TangentialForceIsContinuousAcrossAForcedRebuild) {
       diff_rebuilt = std::max(diff_rebuilt, std::fabs(before.force[i][k] - after.force[i][k]));
       diff_forgotten = std::max(diff_forgotten, std::fabs(before.force[i][k] - forgotten.force[i][k]));
     }
-  EXPECT_LT(diff_rebuilt, 1e-9 * scale);
+  // round-off of the force arithmetic: FP64, or FP32 in mixed precision (ε = 1.2e-7; a few ulps of the
+  // largest force after the re-ordered sums)
+  const double roundoff = test_options().precision == Precision::Mixed ? 1e-6 : 1e-9;
+  EXPECT_LT(diff_rebuilt, roundoff * scale);
   EXPECT_GT(diff_forgotten, 1e-3 * scale);
   EXPECT_EQ(sim.rebuilds(), rebuilds + 1);
 }

@@ -46,7 +46,7 @@ TEST(InputValidation, TimeStepAboveTheLimitIsRefusedUnlessForced) {
   SystemSpec s = empty_system(p);
   s.add_particle(sphere(p, {0, 0, 0}));
   const double rule = time_step_rule(s);
-  SimOptions o;
+  SimOptions o = test_options();
   o.warn = false;
   o.dt = 3.5 * rule;
   const std::string msg = error_of([&] { Simulation sim(s, o); });
@@ -65,7 +65,7 @@ TEST(InputValidation, PeriodicBoxShorterThanTwoCutoffs) {
   s.set_box({0, 0, 0}, {0.004, 0.05, 0.05}, {true, false, false});
   s.materials.add({"m", p.density, p.E, p.poisson});
   s.add_particle(sphere(p, {0.002, 0.02, 0.02}));
-  EXPECT_TRUE(has(error_of([&] { Simulation sim(s); }), "periodic axis x"));
+  EXPECT_TRUE(has(error_of([&] { Simulation sim(s, test_options()); }), "periodic axis x"));
 }
 
 TEST(InputValidation, ExcessiveOverlapStopsWithTheParticleIds) {
@@ -73,7 +73,7 @@ TEST(InputValidation, ExcessiveOverlapStopsWithTheParticleIds) {
   SystemSpec s = empty_system(p);
   s.add_particle(sphere(p, {0, 0, 0}));
   s.add_particle(sphere(p, {0.6 * 2 * p.radius, 0, 0}));  // overlap 40 % of a diameter
-  const std::string msg = error_of([&] { Simulation sim(s); });
+  const std::string msg = error_of([&] { Simulation sim(s, test_options()); });
   EXPECT_TRUE(has(msg, "overlap")) << msg;
   EXPECT_TRUE(has(msg, "particles 0 and 1")) << msg;
   EXPECT_TRUE(has(msg, "step 0")) << msg;
@@ -84,7 +84,7 @@ TEST(InputValidation, NonFiniteStateStopsTheRunNamingStepAndParticle) {
   SystemSpec s = empty_system(p);
   s.add_particle(sphere(p, {0, 0, 0}));
   s.add_particle(sphere(p, {0.01, 0, 0}));
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   sim.step(3);
   sim.set_velocity(1, {std::nan(""), 0, 0});
   const std::string msg = error_of([&] { sim.step(1); });
@@ -98,7 +98,7 @@ TEST(InputValidation, TimeStepBlowUpIsCaught) {
   SystemSpec s = empty_system(p);
   s.add_particle(sphere(p, {-1.05e-3, 0, 0}, {1.0, 0, 0}));
   s.add_particle(sphere(p, {1.05e-3, 0, 0}, {-1.0, 0, 0}));
-  SimOptions o;
+  SimOptions o = test_options();
   o.dt = 50 * time_step_rule(s);
   o.force_dt = true;
   o.warn = false;
@@ -117,7 +117,7 @@ TEST(InputValidation, OverlapNamesTheContactNotASphereOfAnotherScene) {
   ParticleSpec other = sphere(p, {0, 0, 0});
   other.scene_id = 1;
   s.add_particle(other);
-  SimOptions o;
+  SimOptions o = test_options();
   o.warn = false;
   const std::string msg = error_of([&] { Simulation sim(s, o); });
   EXPECT_TRUE(has(msg, "overlap of 30 %")) << msg;

@@ -61,7 +61,7 @@ void check(double ratio, int n, std::array<bool, 3> periodic) {
     q.v = {vel(rng), vel(rng), vel(rng)};
     s.add_particle(q);
   }
-  SimOptions o;
+  SimOptions o = test_options();
   o.max_overlap_ratio = 1e9;  // random placement overlaps; only the list is under test
   o.dt = 1e-7;
   Simulation sim(s, o);

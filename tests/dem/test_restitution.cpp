@@ -4,6 +4,8 @@
 // written here, independent of the engine.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "tests/dem/impact.hpp"
 
 using namespace sievelab;
@@ -17,6 +19,8 @@ TEST(Restitution, TsujiLawMatchesOracleTable) {
     p.gamma_n = gammas[k];
     for (bool wall : {false, true}) {
       const ImpactResult r = run_impact(p, 0.3, wall);
+      std::printf("[ restitution ] %s gamma_n = %.3f: e %.6f (ref %.4f)\n", wall ? "wall" : "pair", gammas[k],
+                  r.v_out / r.v_in, e_ref[k]);
       // 0.01 is the tolerance; the integrator reproduces the table to ~1e-3.
       EXPECT_NEAR(r.v_out / r.v_in, e_ref[k], 0.01) << "gamma_n = " << gammas[k] << (wall ? " wall" : " pair");
     }

@@ -26,7 +26,7 @@ double spin_down_rate(std::array<double, 3> v0, std::array<double, 3> w0, int ax
   ParticleSpec q = sphere(p, {0, 0, p.radius - d0}, v0);
   q.w = w0;
   s.add_particle(q);
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   const long n = static_cast<long>(duration / sim.dt());
   double st = 0, sw = 0, stt = 0, stw = 0, cnt = 0;
   for (long k = 0; k < n; ++k) {

@@ -7,6 +7,7 @@
 
 #include "core/analysis.hpp"
 #include "core/scenes/settle.hpp"
+#include "tests/dem/helpers.hpp"
 
 using namespace sievelab;
 
@@ -15,7 +16,7 @@ TEST(SettledBed, PackingFractionAndCoordination) {
   sp.n = 2000;
   sp.side = 0.020;
   const SystemSpec spec = settle_scene(sp);
-  Simulation sim(spec);
+  Simulation sim(spec, test::test_options());
   sim.step(static_cast<long>(0.5 / sim.dt()));
   const HostSnapshot h = sim.snapshot();
   const double ke_per_particle = sim.kinetic_energy() / sim.size();

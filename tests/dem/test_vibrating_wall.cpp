@@ -26,7 +26,7 @@ double first_detachment_phase(double gamma, double periods) {
   s.add_wall(floor);
   const double d0 = std::pow(mass(p) * g / hertz_K(p, p.radius), 2.0 / 3.0);
   s.add_particle(sphere(p, {0, 0, p.radius - d0}, {0, 0, A * w}));
-  Simulation sim(s);
+  Simulation sim(s, test_options());
   const long n = static_cast<long>(periods / f / sim.dt());
   for (long k = 0; k < n; ++k) {
     sim.step();

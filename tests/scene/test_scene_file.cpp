@@ -245,6 +245,14 @@ TEST(SceneDefaults, RebuildJoinIsTheBackendsUnlessSetWithinZeroToOne) {
   EXPECT_THAT(parse_error(kMinimal, {"scene.rebuild_join=0"}), HasSubstr("scene.rebuild_join"));
 }
 
+TEST(SceneDefaults, PrecisionIsDoubleUnlessMixedIsAsked) {
+  EXPECT_FALSE(parse_scene(kMinimal, "inline.toml", {}).mixed_precision);
+  EXPECT_FALSE(parse_scene(kMinimal, "inline.toml", {"scene.precision=\"double\""}).mixed_precision);
+  EXPECT_TRUE(parse_scene(kMinimal, "inline.toml", {"scene.precision=\"mixed\""}).mixed_precision);
+  EXPECT_THAT(parse_error(kMinimal, {"scene.precision=\"half\""}),
+              HasSubstr("scene.precision: expected one of \"double\", \"mixed\" (got \"half\")"));
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Includes and overrides
 
