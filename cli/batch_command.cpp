@@ -30,6 +30,7 @@ struct BatchArgs {
   std::vector<std::string> overrides;
   bool quiet = false;
   bool profile = false;
+  bool resume = false;
 };
 
 extern "C" void on_batch_interrupt(int) {
@@ -86,6 +87,7 @@ int batch(const BatchArgs& a) {
     r.progress = !a.quiet && k == 0;
     r.profile = a.profile;
     r.scene_source = a.scene;
+    r.resume = a.resume;
     options.push_back(r);
   }
   std::vector<const SceneSpec*> ptrs;
@@ -99,7 +101,8 @@ int batch(const BatchArgs& a) {
   for (std::size_t k = 0; k < out.size(); ++k) {
     if (!out[k].error.empty()) failed.push_back(k);
     else if (!out[k].completed) {
-      std::cerr << "sievelab batch: interrupted; a batch keeps no checkpoint: run it again\n";
+      std::cerr << "sievelab batch: interrupted; its checkpoint is in " << options.front().out_dir
+                << "/checkpoint.svl: the same command with --resume continues it\n";
       return 130;
     } else if (!done) done = &out[k];
   }
@@ -122,6 +125,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "directory of the cases' run directories (case_0000, case_0001, ...; out=PATH on a case's line instead)")
       ->required();
   cmd->add_option("--set", a->overrides, "override for every case: dotted.key=value, repeatable");
+  cmd->add_flag("--resume", a->resume, "continue an interrupted batch from its checkpoint (in the first case's directory)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_flag("--profile", a->profile, "time each phase of the batch (fences the device between phases)");
   cmd->callback([a]() {

@@ -106,6 +106,10 @@ void Simulation::save_state(ArchiveWriter& w) const {
   put_view(w, "sim.neigh", list_.neigh);
   put_view(w, "sim.nnum", list_.nnum);
   put_view(w, "sim.pair_hist", list_.hist);
+  std::vector<std::int64_t> retired;  // scene, step of each scene taken out (their particles are gone)
+  for (const RetiredScene& f : retired_) retired.insert(retired.end(), {f.scene, f.step});
+  w.put("sim.retired", retired);
+  for (std::size_t k = 0; k < retired_.size(); ++k) w.put_string("sim.retired." + std::to_string(k), retired_[k].reason);
 }
 
 void Simulation::load_state(const ArchiveReader& r) {
@@ -142,6 +146,13 @@ void Simulation::load_state(const ArchiveReader& r) {
   get_view(r, "sim.pair_hist", list_.hist);
   if (static_cast<int>(s_.x.extent(0)) != np_ || static_cast<int>(list_.neigh.extent(1)) != list_.capacity)
     throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
+  retired_.clear();
+  if (r.has("sim.retired")) {  // absent in checkpoints of earlier versions
+    const std::vector<std::int64_t> retired = r.int64s("sim.retired");
+    for (std::size_t k = 0; 2 * k + 1 < retired.size(); ++k)
+      retired_.push_back({static_cast<int>(retired[2 * k]), retired[2 * k + 1], 0.0,
+                          r.string("sim.retired." + std::to_string(k))});
+  }
   bind_scatter();
   scene_row0_.clear();  // rows as saved; the next rebuild is a full one
   update_scenes();

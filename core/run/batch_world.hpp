@@ -35,6 +35,7 @@ class SceneTags {
   int add(int global_tag);  // the next local tag, now standing for `global_tag`
   int local(int global_tag) const;  // -1 for a tag of another scene
   int next_local() const { return static_cast<int>(global_.size()); }
+  const std::vector<int>& globals() const { return global_; }  // the world tag of each local tag
 
  private:
   std::vector<int> global_;

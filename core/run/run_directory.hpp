@@ -9,7 +9,9 @@
 //   percolation_dispersion.csv  the points of the Er fit (Eq. 3.7): r, ln(N0/(N0 − N)), r²
 //   screen_flows.csv        screen scenes: cumulative I, O, P and hold-up per sample, layer, segment, class
 //   screen_holdup.csv       screen scenes: particles on the decks, fed and products per sample and class
-//   checkpoint.svl          the state to resume from (while the run is not finished)
+//   checkpoint.svl          the state to resume from (while the run is not finished); a batch's is in its
+//                           first scene's directory and holds every scene
+//   batch_checkpoint.json   beside a batch's checkpoint: the run directories of its scenes, in order
 //   error.json              why a run stopped with an error (the message, the time); no summary.json then
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ struct RunPaths {
   std::string dir;
   std::string summary() const { return dir + "/summary.json"; }
   std::string checkpoint() const { return dir + "/checkpoint.svl"; }
+  std::string batch_checkpoint_list() const { return dir + "/batch_checkpoint.json"; }
   std::string observers() const { return dir + "/observers.csv"; }
   std::string removed() const { return dir + "/removed.csv"; }
   std::string passes() const { return dir + "/percolation_passes.csv"; }

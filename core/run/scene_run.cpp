@@ -373,35 +373,77 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     if (!pending.empty()) sim.add_particles(pending);  // one rebuild, of the scenes that got particles
   };
   SceneDriver& one = drivers.front();
+  // The checkpoint (in the first scene's directory) holds the world and every scene's driver, so that a
+  // batch resumes as a scene alone does. A batch's keys of scene k start with "scene<k>." (a scene alone
+  // keeps the unprefixed keys of earlier versions) and "batch" lists the scenes' directories, tags and
+  // failures; batch_checkpoint.json beside it lists the directories for a sweep (core/sweep).
+  auto prefix = [&](std::size_t k) { return alone ? std::string() : "scene" + std::to_string(k) + "."; };
   auto checkpoint = [&]() {
     ArchiveWriter w;
     sim.save_state(w);
-    DriverState copy = one.st;
-    copy.wall_before = one.st.wall_before + std::chrono::duration<double>(Clock::now() - t_start).count();
-    w.put_string("driver", copy.to_json().dump());
-    w.put_string("scene", one.scene.resolved_json);
-    if (one.perc) w.put_string("percolation", one.perc->state().dump());
-    if (one.screen) w.put_string("screen", one.screen->state().dump());
-    nlohmann::json fs = nlohmann::json::array();
-    for (const Feeder& f : one.feeders) fs.push_back(f.state());
-    w.put_string("feeders", fs.dump());
+    const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
+    nlohmann::json batch = nlohmann::json::array();
+    for (std::size_t k = 0; k < drivers.size(); ++k) {
+      const SceneDriver& d = drivers[k];
+      const std::string pre = prefix(k);
+      DriverState copy = d.st;
+      copy.wall_before = d.st.wall_before + wall;
+      w.put_string(pre + "driver", copy.to_json().dump());
+      w.put_string(pre + "scene", d.scene.resolved_json);
+      if (d.perc) w.put_string(pre + "percolation", d.perc->state().dump());
+      if (d.screen) w.put_string(pre + "screen", d.screen->state().dump());
+      nlohmann::json fs = nlohmann::json::array();
+      for (const Feeder& f : d.feeders) fs.push_back(f.state());
+      w.put_string(pre + "feeders", fs.dump());
+      batch.push_back({{"out", fs::absolute(d.paths.dir).lexically_normal().string()}, {"failed", d.failed},
+                       {"tags", d.tags.globals()}});
+    }
+    if (!alone) w.put_string("batch", batch.dump());
     write_file_atomic(one.paths.checkpoint(), w.bytes());
-    one.write_series_files();
+    if (!alone) {
+      nlohmann::json dirs = nlohmann::json::array();
+      for (const auto& b : batch) dirs.push_back(b["out"]);
+      write_file_atomic(one.paths.batch_checkpoint_list(), nlohmann::json{{"scenes", dirs}}.dump(1) + "\n");
+    }
+    for (const SceneDriver& d : drivers)
+      if (d.failed.empty()) d.write_series_files();
   };
 
-  if (alone && one.opt.resume) {
-    const ArchiveReader r = ArchiveReader::from_file(one.paths.checkpoint());
-    if (r.string("scene") != one.scene.resolved_json)
-      throw InputError(one.paths.checkpoint() + ": was written for a different scene (or different overrides) than " +
-                       one.opt.scene_source);
+  if (one.opt.resume) {
+    const std::string what = one.paths.checkpoint();
+    const ArchiveReader r = ArchiveReader::from_file(what);
+    const nlohmann::json batch = r.has("batch") ? nlohmann::json::parse(r.string("batch")) : nlohmann::json();
+    const std::size_t saved = batch.is_null() ? 1 : batch.size();
+    if (saved != drivers.size())
+      throw InputError(what + ": was written by a run of " + std::to_string(saved) + " scene(s), not of the " +
+                       std::to_string(drivers.size()) + " given");
+    for (std::size_t k = 0; k < drivers.size(); ++k) {
+      const SceneDriver& d = drivers[k];
+      if (r.string(prefix(k) + "scene") != d.scene.resolved_json)
+        throw InputError(what + ": was written for a different scene (or different overrides) than " +
+                         (alone ? d.opt.scene_source : "case " + std::to_string(k) + " of the batch"));
+      if (!alone && batch[k]["out"].get<std::string>() != fs::absolute(d.paths.dir).lexically_normal().string())
+        throw InputError(what + ": case " + std::to_string(k) + " of the batch wrote to " +
+                         batch[k]["out"].get<std::string>() + ", not " + d.paths.dir);
+    }
     sim.load_state(r);
-    one.st.from_json(nlohmann::json::parse(r.string("driver")));
-    for (int k = 0; k < sim.next_tag(); ++k) one.tags.add(k);
-    if (one.perc) one.perc->restore(nlohmann::json::parse(r.string("percolation")));
-    if (one.screen) one.screen->restore(nlohmann::json::parse(r.string("screen")));
-    const nlohmann::json fs = nlohmann::json::parse(r.string("feeders"));
-    for (std::size_t k = 0; k < one.feeders.size(); ++k) one.feeders[k].restore(fs.at(k));
-    if (progress_on) std::cerr << "sievelab run: resuming at t = " << sim.time() << " s (step " << sim.steps() << ")\n";
+    for (std::size_t k = 0; k < drivers.size(); ++k) {
+      SceneDriver& d = drivers[k];
+      const std::string pre = prefix(k);
+      d.st.from_json(nlohmann::json::parse(r.string(pre + "driver")));
+      if (alone)
+        for (int t = 0; t < sim.next_tag(); ++t) d.tags.add(t);
+      else
+        for (const int t : batch[k]["tags"]) d.tags.add(t);
+      if (!alone) d.failed = batch[k]["failed"].get<std::string>();
+      if (d.perc) d.perc->restore(nlohmann::json::parse(r.string(pre + "percolation")));
+      if (d.screen) d.screen->restore(nlohmann::json::parse(r.string(pre + "screen")));
+      const nlohmann::json fs = nlohmann::json::parse(r.string(pre + "feeders"));
+      for (std::size_t f = 0; f < d.feeders.size(); ++f) d.feeders[f].restore(fs.at(f));
+    }
+    if (progress_on)
+      std::cerr << "sievelab " << (alone ? "run" : "batch") << ": resuming at t = " << sim.time() << " s (step "
+                << sim.steps() << ")\n";
     refresh_views();
   } else {
     for (const SceneDriver& d : drivers) d.check_insertions();
@@ -419,7 +461,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
   Progress progress(total * dt, progress_on, sim.time());
   auto last_checkpoint = Clock::now();
   const long steps_at_start = sim.steps();
-  std::size_t retired_seen = 0;  // of sim.retired_scenes(), those the drivers were told of
+  std::size_t retired_seen = sim.retired_scenes().size();  // of those, the ones the drivers were told of
   while (sim.steps() < total) {
     const long n = std::min(tick - sim.steps() % tick, total - sim.steps());
     for (SceneDriver& d : drivers) d.st.particle_steps += static_cast<double>(n) * d.view.size();
@@ -453,17 +495,16 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     progress.update(t, sim.steps() - steps_at_start);
     const bool stop = stop_requested().load() ||
                       (one.opt.stop_after_steps > 0 && sim.steps() >= one.opt.stop_after_steps && sim.steps() < total);
-    const bool due = alone && first.outputs.checkpoint_interval > 0 &&
+    const bool due = first.outputs.checkpoint_interval > 0 &&
                      std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= first.outputs.checkpoint_interval;
-    if (alone && (stop || due)) {
+    if (stop || due) {
       checkpoint();
       last_checkpoint = Clock::now();
     }
     if (stop) {
       if (progress_on)
-        std::cerr << "sievelab run: stopped at t = " << t << " s (step " << sim.steps() << ")"
-                  << (alone ? "; checkpoint in " + one.paths.checkpoint() + "; continue with --resume\n"
-                            : "; a batch keeps no checkpoint: run it again\n");
+        std::cerr << "sievelab " << (alone ? "run" : "batch") << ": stopped at t = " << t << " s (step " << sim.steps()
+                  << "); checkpoint in " << one.paths.checkpoint() << "; continue with --resume\n";
       std::vector<RunOutcome> out(drivers.size());
       for (auto& o : out) o.steps = sim.steps(), o.time = t;
       return out;
@@ -488,9 +529,10 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     out.completed = true;
     out.summary = d.summary(sim, wall, world_particle_steps, static_cast<int>(drivers.size()));
     write_file_atomic(d.paths.summary(), out.summary.dump(2) + "\n");
-    fs::remove(d.paths.checkpoint());
     outcomes.push_back(out);
   }
+  fs::remove(one.paths.checkpoint());  // every scene is finished or failed
+  fs::remove(one.paths.batch_checkpoint_list());
   return outcomes;
 }
 
@@ -499,14 +541,14 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
 std::vector<RunOutcome> run_batch(const std::vector<const SceneSpec*>& scenes, const std::vector<RunOptions>& options) {
   if (scenes.size() != options.size()) throw InputError("run_batch: one RunOptions per scene");
   if (scenes.empty()) return {};
-  const bool alone = scenes.size() == 1;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
-    if (!alone && options[k].resume) throw InputError("a batch of scenes cannot be resumed; run it again");
+    if (options[k].resume != options[0].resume) throw InputError("run_batch: resume all scenes of a batch or none");
     for (std::size_t j = 0; j < k; ++j)
       if (fs::weakly_canonical(options[j].out_dir) == fs::weakly_canonical(options[k].out_dir))
         throw InputError("scenes " + std::to_string(j) + " and " + std::to_string(k) + " of the batch share the run directory " +
                          options[k].out_dir);
-    check_run_directory(RunPaths{options[k].out_dir}, options[k].resume);
+    // a batch's checkpoint is in its first scene's directory
+    check_run_directory(RunPaths{options[k].out_dir}, options[k].resume && k == 0);
     fs::remove(RunPaths{options[k].out_dir}.error());
   }
   try {

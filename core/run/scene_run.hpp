@@ -35,9 +35,10 @@ std::atomic<bool>& stop_requested();
 RunOutcome run_scene(const SceneSpec& scene, const RunOptions& options);
 
 // Runs several scenes batched in one world (core/run/batch_world.hpp says what they must share), each
-// into its own run directory, as each would run alone. A batch (more than one scene) cannot be resumed:
-// stopped, it leaves no checkpoint and no summary, and is run again. On an error every scene's directory
-// gets error.json.
+// into its own run directory, as each would run alone. A batch checkpoints like a scene alone (Ctrl-C, the
+// first scene's checkpoint interval) into its first scene's directory, and resumes (resume set for every
+// scene) with the same scenes in the same order and directories. On an error every scene's directory gets
+// error.json.
 std::vector<RunOutcome> run_batch(const std::vector<const SceneSpec*>& scenes, const std::vector<RunOptions>& options);
 
 }  // namespace sievelab

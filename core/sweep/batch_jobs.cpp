@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "core/io/atomic_write.hpp"
 #include "core/scene/scene_file.hpp"
@@ -30,6 +33,65 @@ std::string batch_key(const Manifest& m, const ManifestCase& c, bool with_sizes)
 namespace {
 
 Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& cases, const RunnerOptions& o);
+
+std::string normal_path(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+// The batches a stopped `sievelab batch` left with a checkpoint, among `todo`: each as its cases in the
+// batch's order (all marked resume), with the cases the batch took out before it stopped (failed, so not
+// in `todo`). A batch some of whose other cases are not in `todo` (another MPI rank has them, --limit cut
+// the batch) cannot resume: its first case is then started afresh (resume cleared). `rest` gets the cases
+// of no such batch.
+std::vector<std::vector<JobCase>> stopped_batches(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
+                                                  std::vector<JobCase>& rest) {
+  std::map<std::string, std::size_t> by_dir;  // todo position of a case's folder
+  std::map<std::string, int> failed;           // manifest index of a failed case's folder
+  for (std::size_t i = 0; i < todo.size(); ++i)
+    by_dir[normal_path(d.case_dir(m.cases.at(static_cast<std::size_t>(todo[i].index)).id).dir)] = i;
+  for (const ManifestCase& c : m.cases)
+    if (fs::exists(d.case_dir(c.id).run_error()) && !fs::exists(d.case_dir(c.id).summary()))
+      failed[normal_path(d.case_dir(c.id).dir)] = c.index;
+  std::vector<char> taken(todo.size(), 0);
+  std::vector<std::vector<JobCase>> out;
+  std::vector<std::size_t> restart;  // first cases of batches that cannot resume
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    if (!todo[i].resume || taken[i]) continue;
+    const std::string list = d.case_dir(m.cases.at(static_cast<std::size_t>(todo[i].index)).id).dir + "/batch_checkpoint.json";
+    if (!fs::exists(list)) continue;  // a case's own checkpoint
+    std::vector<JobCase> g;
+    std::vector<std::size_t> mine;  // their todo positions
+    try {
+      std::ifstream in(list);
+      const nlohmann::json saved = nlohmann::json::parse(in);
+      for (const auto& entry : saved.at("scenes")) {
+        const std::string dir = normal_path(entry.get<std::string>());
+        const auto it = by_dir.find(dir);
+        if (it != by_dir.end() && !taken[it->second]) {
+          mine.push_back(it->second);
+          g.push_back({todo[it->second].index, true});
+        } else if (failed.count(dir)) {
+          g.push_back({failed[dir], true});
+        } else {
+          throw std::runtime_error("case not here");
+        }
+      }
+    } catch (const std::exception&) {
+      g.clear();
+    }
+    if (g.empty() || mine.empty() || mine.front() != i) {
+      restart.push_back(i);
+      continue;
+    }
+    for (std::size_t k : mine) taken[k] = 1;
+    out.push_back(std::move(g));
+  }
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    if (taken[i]) continue;
+    JobCase c = todo[i];
+    if (std::find(restart.begin(), restart.end(), i) != restart.end()) c.resume = false;
+    rest.push_back(c);
+  }
+  return out;
+}
 
 double smallest_diameter(const Manifest& m, const ManifestCase& c) {
   const SceneSpec s = load_scene(m.base, c.set);
@@ -75,6 +137,7 @@ Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& 
   Job job;
   job.cases = cases;
   job.command.argv = {o.exe, "batch", m.base, "--cases", file, "--out", dir, "--quiet"};
+  if (cases.front().resume) job.command.argv.push_back("--resume");  // a stopped batch (stopped_batches)
   job.command.exec_path = o.exec_path;
   job.command.log = dir + "/" + first + ".log";
   job.command.env = o.env;
@@ -83,9 +146,10 @@ Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& 
 
 }  // namespace
 
-std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const std::vector<JobCase>& todo, int batch,
-                                               double size_spread) {
-  std::vector<std::vector<JobCase>> out;
+std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& all,
+                                               int batch, double size_spread) {
+  std::vector<JobCase> todo;
+  std::vector<std::vector<JobCase>> out = stopped_batches(m, d, all, todo);
   if (batch <= 1) {
     for (const JobCase& c : todo) out.push_back({c});
     return out;
@@ -108,7 +172,7 @@ std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const std::vec
 std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
                            const RunnerOptions& o, int batch, double size_spread) {
   std::vector<Job> jobs;
-  for (const std::vector<JobCase>& g : batch_groups(m, todo, batch, size_spread))
+  for (const std::vector<JobCase>& g : batch_groups(m, d, todo, batch, size_spread))
     jobs.push_back(g.size() == 1 ? single_case_job(m, d, g.front(), o) : batch_job(m, d, g, o));
   return jobs;
 }

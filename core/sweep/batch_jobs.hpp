@@ -3,7 +3,9 @@
 // cases in one world fill the card that one case cannot. Cases go into a batch with the cases that can
 // share its world: the same domain, duration and observer interval, and the same particle classes and
 // materials (so the same time step and cut-off: each case then runs as it runs alone). Among those, the
-// cases go in index order, at most `batch` per job. Cases resumed from a checkpoint run alone.
+// cases go in index order, at most `batch` per job. A case resumed from its own checkpoint runs alone; a
+// batch that a killed sweep left with a checkpoint (batch_checkpoint.json in its first case's folder)
+// resumes as it was, with the same cases in the same order, before any other job.
 #include <vector>
 
 #include "core/sweep/case_runner.hpp"
@@ -30,7 +32,7 @@ std::vector<Job> make_jobs(const Manifest& m, const SweepDir& d, const std::vect
 // The cases of `todo` as make_jobs groups them, one group per job (a single case is a group of one), in
 // the order the jobs run; writes nothing. A chunk (--limit) takes its cases in this order, so that it runs
 // whole batches rather than a few cases of each.
-std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const std::vector<JobCase>& todo, int batch,
-                                               double size_spread = 1.0);
+std::vector<std::vector<JobCase>> batch_groups(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
+                                               int batch, double size_spread = 1.0);
 
 }  // namespace sievelab::sweep

@@ -196,7 +196,7 @@ int sweep_body(const SweepOptions& o, const Ranks& ranks) {
     }
     // a chunk (--limit) takes the cases in the order the jobs would run them: whole batches first
     const bool chunk = o.limit > 0 && static_cast<int>(plan.todo.size()) > o.limit;
-    for (const auto& g : batch_groups(m, plan.todo, chunk ? batch : 1, o.size_spread))
+    for (const auto& g : batch_groups(m, d, plan.todo, chunk ? batch : 1, o.size_spread))
       for (const JobCase& c : g) encoded.push_back(2 * c.index + (c.resume ? 1 : 0));
     if (chunk) encoded.resize(static_cast<std::size_t>(o.limit));
   }

@@ -91,6 +91,52 @@ TEST(BatchRun, AFailedSceneIsReportedAndTheOthersFinish) {
   EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
 }
 
+// A batch stopped (as by Ctrl-C) leaves one checkpoint, in its first scene's directory, with every scene in
+// it; resumed, each scene ends as in the uninterrupted batch: bit for bit on Serial, the same events
+// elsewhere. The batch holds a scene that failed before the stop: it stays failed and the others finish.
+TEST(BatchRun, AStoppedBatchResumesWhereItStopped) {
+  const SceneSpec soft = test::small_percolation_scene({"scene.seed=2", "materials.glass.youngs_modulus=1e3"});
+  const SceneSpec a = test::small_percolation_scene({"walls.floor.vibration.amplitude=0.002"});
+  const SceneSpec b = test::small_percolation_scene({"scene.seed=11", "walls.floor.vibration.frequency=25"});
+  const std::vector<RunOptions> whole_opt = {quiet("resume-whole-soft"), quiet("resume-whole-a"), quiet("resume-whole-b")};
+  const auto whole = run_batch({&soft, &a, &b}, whole_opt);
+  ASSERT_TRUE(whole[1].completed && whole[2].completed);
+  ASSERT_FALSE(whole[0].completed);
+
+  std::vector<RunOptions> opt = {quiet("resume-parts-soft"), quiet("resume-parts-a"), quiet("resume-parts-b")};
+  for (auto& o : opt) o.stop_after_steps = whole[1].steps / 2;
+  const auto first = run_batch({&soft, &a, &b}, opt);
+  for (const auto& o : first) ASSERT_FALSE(o.completed);
+  EXPECT_GT(first[1].steps, 0);
+  EXPECT_TRUE(std::filesystem::exists(opt[0].out_dir + "/checkpoint.svl"));
+  EXPECT_TRUE(std::filesystem::exists(opt[0].out_dir + "/batch_checkpoint.json"));
+  EXPECT_FALSE(std::filesystem::exists(opt[1].out_dir + "/checkpoint.svl"));
+  EXPECT_TRUE(std::filesystem::exists(opt[0].out_dir + "/error.json"));  // the soft scene failed before the stop
+  // a new start over the stopped batch is refused, as over a stopped run
+  EXPECT_THROW(run_batch({&soft, &a, &b}, opt), InputError);
+  // the batch resumes only as it was: the same scenes in the same order
+  for (auto& o : opt) o.resume = true, o.stop_after_steps = 0;
+  EXPECT_THROW(run_batch({&soft, &b, &a}, {opt[0], opt[2], opt[1]}), InputError);
+  EXPECT_THROW(run_batch({&soft, &a}, {opt[0], opt[1]}), InputError);
+
+  const auto second = run_batch({&soft, &a, &b}, opt);
+  EXPECT_FALSE(second[0].completed);
+  EXPECT_NE(second[0].error.find("taken out of its batch"), std::string::npos) << second[0].error;
+  EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/checkpoint.svl"));
+  EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/batch_checkpoint.json"));
+  for (int k : {1, 2}) {
+    ASSERT_TRUE(second[k].completed) << k;
+    EXPECT_EQ(second[k].summary["steps"], whole[k].summary["steps"]);
+    EXPECT_EQ(second[k].summary["n_inserted"], whole[k].summary["n_inserted"]);
+    if (!test::is_serial()) continue;  // beyond here: equality of floating-point results
+    for (const char* key : {"vp", "fraction_passed", "n_removed", "n_passed", "er_cm2_per_s", "kinetic_energy_J"})
+      EXPECT_EQ(second[k].summary[key], whole[k].summary[key]) << key << " of scene " << k;
+    for (const char* file : {"/observers.csv", "/removed.csv", "/percolation_passes.csv", "/snapshots.xmf"})
+      EXPECT_EQ(test::read_text(opt[k].out_dir + file), test::read_text(whole_opt[k].out_dir + file)) << file;
+  }
+}
+
 TEST(BatchRun, ScenesThatCannotShareAWorldAreRefused) {
   const SceneSpec a = test::small_percolation_scene();
   const SceneSpec wider = test::small_percolation_scene({"domain.hi=[0.07, 0.0585, 0.30]"});

@@ -13,7 +13,9 @@ using namespace sievelab::sweep::test;
 namespace {
 
 // The columns that depend on the wall clock, not on the simulation.
-bool wall_clock(const std::string& column) { return column == "wall_time_s" || column == "particle_steps_per_s"; }
+bool wall_clock(const std::string& column) {
+  return column == "wall_time_s" || column == "particle_steps_per_s" || column == "batch.particle_steps_per_s";
+}
 
 void expect_same_results(const Csv& a, const Csv& b) {
   ASSERT_EQ(a.header, b.header);
@@ -56,13 +58,14 @@ void expect_each_case_once(const std::string& out) {
   EXPECT_EQ(rows, std::multiset<std::string>(ids.begin(), ids.end()));
 }
 
-// Whether process `pid` is `sievelab run` (it has exec'd: between fork and exec it is a copy of the sweep,
-// handlers included) and has its SIGINT handler in place (the SigCgt mask of /proc/<pid>/status).
-bool run_catches_sigint(int pid) {
+// Whether process `pid` is `sievelab <command>` (it has exec'd: between fork and exec it is a copy of the
+// sweep, handlers included) and has its SIGINT handler in place (the SigCgt mask of /proc/<pid>/status).
+bool run_catches_sigint(int pid, const std::string& command = "run") {
   const std::string proc = "/proc/" + std::to_string(pid);
   const std::string cmdline = read_text(proc + "/cmdline");
   const std::size_t first = cmdline.find('\0');
-  if (first == std::string::npos || cmdline.compare(first + 1, 4, std::string("run\0", 4)) != 0) return false;
+  const std::string word = command + std::string(1, '\0');
+  if (first == std::string::npos || cmdline.compare(first + 1, word.size(), word) != 0) return false;
   std::ifstream in(proc + "/status");
   for (std::string line; std::getline(in, line);)
     if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1;
@@ -140,6 +143,50 @@ TEST(SweepResume, CtrlCCheckpointsTheRunningCasesAndTheRerunResumesThem) {
   for (const auto& r : stopped.rows) {
     const nlohmann::json rec = read_json(parts + "/cases/" + r.at("case_id") + "/sweep_case.json");
     EXPECT_TRUE(rec["resumed"].get<bool>());
+    EXPECT_EQ(rec["command"].back(), "--resume");
+  }
+  ASSERT_EQ(wait_exit(ref), 0) << read_text(dir + "/log0");
+  expect_each_case_once(parts);
+  expect_same_results(read_csv(whole + "/results.csv"), read_csv(parts + "/results.csv"));
+}
+
+// A batched sweep stopped with Ctrl-C while its batch runs: the batch checkpoints (in its first case's
+// folder, with every case of the batch), and the rerun resumes the batch as it was (`sievelab batch
+// --resume`): every case once, the table that of an uninterrupted batched sweep.
+TEST(SweepResume, CtrlCCheckpointsARunningBatchAndTheRerunResumesIt) {
+  const std::string dir = scratch_dir("ctrlc-batch"), file = dir + "/sweep.toml";
+  write_text(file, sweep_text("[fixed]\nscene.duration = 1.0\n"
+                              "[grid]\nwalls.floor.vibration.frequency = [8.0, 12.0]\n"));
+  const std::string whole = dir + "/whole", parts = dir + "/parts";
+  const pid_t ref = start_sievelab({"sweep", file, "--out", whole, "--batch", "2", "--quiet"}, dir + "/log0");
+
+  const pid_t pid = start_sievelab({"sweep", file, "--out", parts, "--batch", "2"}, dir + "/log1");
+  const auto started = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(parts + "/cases", ec)) {
+      if (!fs::exists(e.path() / "sweep_case.json")) continue;
+      return run_catches_sigint(read_json((e.path() / "sweep_case.json").string())["pid"], "batch");
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_for(started, 60)) << read_text(dir + "/log1");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130) << read_text(dir + "/log1");
+  const Csv stopped = read_csv(parts + "/results.csv");
+  ASSERT_EQ(stopped.rows.size(), 2u);
+  int checkpoints = 0;
+  for (const auto& r : stopped.rows) {
+    EXPECT_NE(r.at("status"), "done");
+    checkpoints += fs::exists(parts + "/cases/" + r.at("case_id") + "/checkpoint.svl") ? 1 : 0;
+  }
+  ASSERT_EQ(checkpoints, 1);  // the batch's, in its first case's folder
+
+  ASSERT_EQ(run_sievelab({"sweep", file, "--out", parts, "--batch", "2"}, dir + "/log2"), 0) << read_text(dir + "/log2");
+  for (const auto& r : stopped.rows) {
+    const nlohmann::json rec = read_json(parts + "/cases/" + r.at("case_id") + "/sweep_case.json");
+    EXPECT_TRUE(rec["resumed"].get<bool>());
+    EXPECT_EQ(rec["command"].at(1), "batch");
     EXPECT_EQ(rec["command"].back(), "--resume");
   }
   ASSERT_EQ(wait_exit(ref), 0) << read_text(dir + "/log0");
