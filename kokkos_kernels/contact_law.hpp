@@ -4,6 +4,8 @@
 //   tangential:  Eq. 4.4 (Mindlin–Deresiewicz, ξs,max = μs(2−σ)/(2(1−σ))·ξn), history ξ per contact
 //   rolling:     Eq. 3.5 (M_r = −μr·R·|Fn|·ω̂)
 // A wall is a particle of infinite radius and mass: R̄ = R_i, m* = m_i (chapter 3.2.1).
+#include <type_traits>
+
 #include "kokkos_kernels/types.hpp"
 
 namespace sievelab {
@@ -78,14 +80,28 @@ KOKKOS_INLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn
   const Real xi_max = mu_s * static_cast<Real>(c.shear_ratio) * delta;  // Eq. 4.4
   if (xi_len2 <= Real(0) || xi_max <= Real(0) || fn <= Real(0)) return {Real(0), Real(0), Real(0)};
   const Real len = Kokkos::Experimental::sqrt(xi_len2);
+  if (!std::is_same<Real, double>::value) {
+    // FP32: the FP64 path's 1/(len·ξmax) overflows for a contact that has just begun (δ ~ 1e-20 m in a
+    // touching lattice puts len·ξmax below 1e-38), so the quotients 1/len and len/ξmax are taken apart
+    const Real inv_len = Real(1) / len;
+    if (len >= xi_max) {
+      const Vec3T<Real> dir = inv_len * xi;
+      xi = xi_max * dir;
+      return (-mu_s * fn) * dir;
+    }
+    Real one_minus = Real(1) - len / xi_max;
+    if (one_minus < Real(0)) one_minus = Real(0);
+    const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));
+    return (-magnitude * inv_len) * xi;
+  }
   const Real inv = Real(1) / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
   if (len >= xi_max) {  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
     const Vec3T<Real> dir = (xi_max * inv) * xi;
     xi = xi_max * dir;
     return (-mu_s * fn) * dir;
   }
-  // 1 − |ξ|/ξmax, at least 0: just below sliding, rounding can put len²·inv above 1 although len < ξmax (seen in
-  // FP32, where a negative value under the square root gave NaN)
+  // 1 − |ξ|/ξmax, at least 0: just below sliding, rounding can put len²·inv above 1 although len < ξmax (in FP32
+  // a negative value under the square root gave NaN)
   Real one_minus = Real(1) - xi_len2 * inv;
   if (one_minus < Real(0)) one_minus = Real(0);
   const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));

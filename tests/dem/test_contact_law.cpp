@@ -67,6 +67,28 @@ TEST(ContactLaw, MindlinDeresiewiczEq44BelowAndAtTheLimit) {
   EXPECT_NEAR(xi.x, xi_max, 1e-12 * xi_max);
 }
 
+// The FP32 law of the mixed-precision pair kernel: Eq. 4.4 to FP32 round-off where FP64 has it, and finite
+// for a contact that has just begun in a touching lattice (δ = 1e-23 m, ξ = 1e-16 m: len·ξmax = 1e-39 is
+// below FP32's range; the FP64 formula's 1/(len·ξmax) overflowed there and a dense bench run blew up).
+TEST(ContactLaw, Fp32TangentialForceIsEq44AndFiniteForAJustBegunContact) {
+  const double s = 0.3, mu = 0.3, fn = 2.0, d = 1e-5, dt = 1e-6;
+  const PairCoeffs c = coeffs(1e7, s, 0, mu, 0, DampingLaw::Tsuji);
+  const double xi_max = mu * (2 - s) / (2 * (1 - s)) * d;
+  const Vec3f n{0, 0, 1};
+  Vec3f xi{0, 0, 0};
+  Vec3f f = tangential_force<float>(c, fn, d, n, {static_cast<float>(0.4 * xi_max / dt), 0, 0}, dt, xi);
+  const double expected = mu * fn * (1 - std::pow(1 - 0.4, 1.5));
+  EXPECT_NEAR(f.x, -expected, 1e-6 * expected);
+  f = tangential_force<float>(c, fn, d, n, {static_cast<float>(5 * xi_max / dt), 0, 0}, dt, xi);
+  EXPECT_NEAR(f.x, -mu * fn, 1e-6 * mu * fn);
+  for (const float vt : {1e-10f, 1e-30f}) {  // sliding (ξ far above ξmax) and sticking (ξ below it)
+    Vec3f tiny{0, 0, 0};
+    const Vec3f g = tangential_force<float>(c, 1e-6f, 1e-23f, n, {vt, 0, 0}, 1e-6f, tiny);
+    EXPECT_TRUE(std::isfinite(g.x) && std::isfinite(tiny.x)) << "vt = " << vt;
+    EXPECT_LE(std::fabs(g.x), mu * 1e-6 * (1 + 1e-6)) << "vt = " << vt;  // |Ft| <= μs·Fn
+  }
+}
+
 TEST(ContactLaw, HistoryIsRotatedOntoTheTangentPlaneKeepingItsLength) {
   const PairCoeffs c = coeffs(1e7, 0.3, 0, 0.3, 0, DampingLaw::Tsuji);
   Vec3 xi{3e-7, 0, 4e-7};  // has a normal component for n = z
