@@ -5,6 +5,8 @@
 // range of frictional random packings, 4–7.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/analysis.hpp"
 #include "core/scenes/settle.hpp"
 #include "tests/dem/helpers.hpp"
@@ -36,4 +38,26 @@ TEST(SettledBed, PackingFractionAndCoordination) {
   EXPECT_LT(phi, 0.64);
   EXPECT_GT(z, 4.0);
   EXPECT_LT(z, 7.0);
+}
+
+// The touching lattice of the dense benchmark (bench_settle N STEPS dense): every neighbour starts at zero
+// overlap, so the first contacts begin with δ of round-off size (1e-20 m). The bed stays finite and at
+// rest in FP64 and in mixed precision (where such overlaps once overflowed the FP32 friction law).
+TEST(SettledBed, TouchingLatticeStartsCleanly) {
+  SettleParams sp;
+  sp.n = 512;
+  sp.spacing = sp.diameter;
+  sp.jitter = 0;
+  sp.side = 8 * sp.spacing;
+  Simulation sim(settle_scene(sp), test::test_options());
+  const double z0 = bed_top(sim.snapshot());
+  sim.step(400);
+  const HostSnapshot h = sim.snapshot();
+  // 400 steps of free fall at most: 0.5 g t² is the largest drop a sphere can have
+  const double t = 400 * sim.dt(), drop = 0.5 * 9.81 * t * t;
+  for (std::size_t i = 0; i < h.size(); ++i)
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(h.x[i][k]) && std::isfinite(h.v[i][k])) << i;
+  EXPECT_LE(bed_top(h), z0 + 1e-9);
+  EXPECT_GE(bed_top(h), z0 - 1.5 * drop);
+  EXPECT_LT(sim.kinetic_energy() / h.size(), h.mass[0] * 9.81 * drop);
 }
