@@ -15,11 +15,14 @@ mkdir -p "$OUT" "$D"
 export LD_LIBRARY_PATH=$PWD/build-cuda/libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$D/gpu.txt" 2>&1
 start=$SECONDS
+PARTS=${PRECISION_PARTS:-"accuracy settle ncu"}   # a short call: PRECISION_PARTS=settle
+if [[ $PARTS == *accuracy* ]]; then
 timeout 150 python3 bench/precision/accuracy.py build-cuda "$D/accuracy_cuda.json" > "$D/accuracy_log.txt" 2>&1
 echo "accuracy rc $? at $((SECONDS - start)) s" >> "$D/rc.txt"
 SIEVELAB_TEST_PRECISION=mixed timeout 90 build-cuda/tests/sievelab_dem_tests --gtest_brief=1 > "$D/dem_tests_mixed.txt" 2>&1
 echo "dem mixed rc $? at $((SECONDS - start)) s" >> "$D/rc.txt"
-for spec in "1000000 500" "4000000 200"; do
+fi
+[[ $PARTS == *settle* ]] && for spec in "1000000 500" "4000000 200"; do
   set -- $spec
   for rep in 1 2; do
     for prec in "" mixed; do
@@ -29,7 +32,9 @@ for spec in "1000000 500" "4000000 200"; do
 done
 echo "settle done at $((SECONDS - start)) s" >> "$D/rc.txt"
 NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
-if [ -n "$NCU" ]; then
+if [[ $PARTS != *ncu* ]]; then
+  :
+elif [ -n "$NCU" ]; then
   for prec in "" mixed; do
     timeout 90 "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel' --launch-skip 30 --launch-count 1 \
       --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy --section ComputeWorkloadAnalysis \
