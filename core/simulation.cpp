@@ -22,14 +22,30 @@ std::string num(double v) { return format_number(v, 6); }
 // Launches `kernel` over [0, np) with the tag chosen from three run-time flags (LAMMPS-style dispatch).
 // The largest overlap ratio goes into `out`, a scalar in device memory, so that the launch does not wait
 // for the kernel (the step reads it back with its one host synchronisation).
+// On CUDA, min_blocks > 0 launches with Kokkos::LaunchBounds<256, min_blocks> (SimOptions::pair_min_blocks:
+// ncu finds the FP64 pair kernel register-bound at one 256-thread block per SM, docs/precision.md).
 template <class Kernel, template <bool, bool> class Tag>
-void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, const DeviceScalar& out) {
+void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, const DeviceScalar& out,
+                  int min_blocks = 0) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
     // Dynamic schedule: rows are sorted by cell, so the dense bed sits at one end of the index range and a
     // static split would give one thread most of the contacts (ignored on GPUs).
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Dynamic>>(0, np), k,
-                            Kokkos::Max<double, MemSpace>(out));
+    using Dynamic = Kokkos::Schedule<Kokkos::Dynamic>;
+    (void)min_blocks;  // host backends: no launch bounds
+#ifdef KOKKOS_ENABLE_CUDA
+    if (min_blocks == 2) {
+      Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 2>>(0, np), k,
+                              Kokkos::Max<double, MemSpace>(out));
+      return;
+    }
+    if (min_blocks == 4) {
+      Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 4>>(0, np), k,
+                              Kokkos::Max<double, MemSpace>(out));
+      return;
+    }
+#endif
+    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic>(0, np), k, Kokkos::Max<double, MemSpace>(out));
   };
   if (a && b) run(Tag<true, true>{});
   else if (a) run(Tag<true, false>{});
@@ -522,10 +538,10 @@ void Simulation::compute_forces(double history_dt) {
   pk.limit = opt_.max_overlap_ratio;
   if (opt_.precision == Precision::Mixed)
     reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk}, np_,
-                                                   friction_, rolling_, flag_scalar(0));
+                                                   friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks);
   else
     reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", PairForceKernel{pk}, np_, friction_, rolling_,
-                                           flag_scalar(0));
+                                           flag_scalar(0), opt_.pair_min_blocks);
   Kokkos::Experimental::contribute(s_.force, force_scatter_);
   Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
   profile_.mark(StepProfile::PairForces);

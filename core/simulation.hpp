@@ -45,6 +45,9 @@ struct SimOptions {
   // once, or in a world of one scene, the failure throws SimulationError as before.
   bool retire_failed_scenes = false;
   Precision precision = Precision::Double;
+  // CUDA only: launch the pair kernel with Kokkos::LaunchBounds<256, pair_min_blocks> (0: none; 2 or 4),
+  // capping its registers so that more blocks fit on an SM (a tuning knob for bench_settle; ignored elsewhere)
+  int pair_min_blocks = 0;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have

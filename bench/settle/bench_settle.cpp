@@ -23,23 +23,27 @@ int main(int argc, char** argv) {
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
-                         "  mixed: FP32 pair-force arithmetic (SimOptions::precision = Mixed); default FP64\n");
+                         "  mixed: FP32 pair-force arithmetic (SimOptions::precision = Mixed); default FP64\n"
+                         "  minblocks=2|4: CUDA launch bounds on the pair kernel (SimOptions::pair_min_blocks)\n");
     return 2;
   }
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
   bool dense = false, mixed = false;
+  int min_blocks = 0;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
     else if (arg == "mixed") mixed = true;
+    else if (arg == "minblocks=2" || arg == "minblocks=4") min_blocks = arg.back() - '0';
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4)\n", argv[a]);
       return 2;
     }
   }
   sievelab::SimOptions opt;
   opt.precision = mixed ? sievelab::Precision::Mixed : sievelab::Precision::Double;
+  opt.pair_min_blocks = min_blocks;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -74,6 +78,7 @@ int main(int argc, char** argv) {
   j["threads"] = sievelab::ExecSpace::concurrency();
   j["n"] = n;
   j["precision"] = mixed ? "mixed (FP32 pair forces)" : "FP64";
+  j["pair_min_blocks"] = min_blocks;
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
   j["box_side_m"] = sp.side;
   j["steps"] = steps;
