@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_write.hpp"
+#include "core/io/paths.hpp"
 #include "core/scene/scene_file.hpp"
 
 namespace sievelab::sweep {
@@ -34,62 +35,47 @@ namespace {
 
 Job batch_job(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& cases, const RunnerOptions& o);
 
-std::string normal_path(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
-
 // The batches a stopped `sievelab batch` left with a checkpoint, among `todo`: each as its cases in the
-// batch's order (all marked resume), with the cases the batch took out before it stopped (failed, so not
-// in `todo`). A batch some of whose other cases are not in `todo` (another MPI rank has them, --limit cut
-// the batch) cannot resume: its first case is then started afresh (resume cleared). `rest` gets the cases
-// of no such batch.
+// batch's order (all marked resume; a case the batch took out before it stopped has no summary and no
+// failure record yet, so it is in `todo` too). A batch some of whose cases are not in `todo` (another MPI
+// rank has them, --limit cut the batch) cannot resume: its first case is then started afresh (resume
+// cleared). `rest` gets the cases of no such batch.
 std::vector<std::vector<JobCase>> stopped_batches(const Manifest& m, const SweepDir& d, const std::vector<JobCase>& todo,
                                                   std::vector<JobCase>& rest) {
   std::map<std::string, std::size_t> by_dir;  // todo position of a case's folder
-  std::map<std::string, int> failed;           // manifest index of a failed case's folder
   for (std::size_t i = 0; i < todo.size(); ++i)
-    by_dir[normal_path(d.case_dir(m.cases.at(static_cast<std::size_t>(todo[i].index)).id).dir)] = i;
-  for (const ManifestCase& c : m.cases)
-    if (fs::exists(d.case_dir(c.id).run_error()) && !fs::exists(d.case_dir(c.id).summary()))
-      failed[normal_path(d.case_dir(c.id).dir)] = c.index;
-  std::vector<char> taken(todo.size(), 0);
+    by_dir[absolute_normal_path(d.case_dir(m.cases.at(static_cast<std::size_t>(todo[i].index)).id).dir)] = i;
+  std::vector<char> taken(todo.size(), 0), restart(todo.size(), 0);  // restart: cannot resume its batch
   std::vector<std::vector<JobCase>> out;
-  std::vector<std::size_t> restart;  // first cases of batches that cannot resume
   for (std::size_t i = 0; i < todo.size(); ++i) {
     if (!todo[i].resume || taken[i]) continue;
     const std::string list = d.case_dir(m.cases.at(static_cast<std::size_t>(todo[i].index)).id).dir + "/batch_checkpoint.json";
     if (!fs::exists(list)) continue;  // a case's own checkpoint
-    std::vector<JobCase> g;
-    std::vector<std::size_t> mine;  // their todo positions
+    std::vector<std::size_t> mine;  // the batch's cases as todo positions, in its order
     try {
       std::ifstream in(list);
       const nlohmann::json saved = nlohmann::json::parse(in);
       for (const auto& entry : saved.at("scenes")) {
-        const std::string dir = normal_path(entry.get<std::string>());
-        const auto it = by_dir.find(dir);
-        if (it != by_dir.end() && !taken[it->second]) {
-          mine.push_back(it->second);
-          g.push_back({todo[it->second].index, true});
-        } else if (failed.count(dir)) {
-          g.push_back({failed[dir], true});
-        } else {
-          throw std::runtime_error("case not here");
-        }
+        const auto it = by_dir.find(absolute_normal_path(entry.get<std::string>()));
+        if (it == by_dir.end() || taken[it->second]) throw std::runtime_error("case not here");
+        mine.push_back(it->second);
       }
     } catch (const std::exception&) {
-      g.clear();
+      mine.clear();
     }
-    if (g.empty() || mine.empty() || mine.front() != i) {
-      restart.push_back(i);
+    if (mine.empty() || mine.front() != i) {
+      restart[i] = 1;
       continue;
     }
-    for (std::size_t k : mine) taken[k] = 1;
+    std::vector<JobCase> g;
+    for (std::size_t k : mine) {
+      taken[k] = 1;
+      g.push_back({todo[k].index, true});
+    }
     out.push_back(std::move(g));
   }
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    if (taken[i]) continue;
-    JobCase c = todo[i];
-    if (std::find(restart.begin(), restart.end(), i) != restart.end()) c.resume = false;
-    rest.push_back(c);
-  }
+  for (std::size_t i = 0; i < todo.size(); ++i)
+    if (!taken[i]) rest.push_back({todo[i].index, todo[i].resume && !restart[i]});
   return out;
 }
 

@@ -72,6 +72,18 @@ bool run_catches_sigint(int pid, const std::string& command = "run") {
   return false;
 }
 
+// How many cases of the sweep in `out` have a child (as their sweep_case.json names it) that is
+// `sievelab <command>` with its SIGINT handler in place; the cases of one batch share their child.
+int cases_whose_child_catches_sigint(const std::string& out, const std::string& command) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out + "/cases", ec)) {
+    if (!fs::exists(e.path() / "sweep_case.json")) continue;
+    n += run_catches_sigint(read_json((e.path() / "sweep_case.json").string())["pid"], command) ? 1 : 0;
+  }
+  return n;
+}
+
 }  // namespace
 
 TEST(SweepResume, KillNineMidwayThenRerunEqualsAnUninterruptedSweep) {
@@ -116,17 +128,7 @@ TEST(SweepResume, CtrlCCheckpointsTheRunningCasesAndTheRerunResumesThem) {
 
   const pid_t pid = start_sievelab({"sweep", file, "--out", parts, "--jobs", "2"}, dir + "/log1");
   // both children running, with their SIGINT handler in place (the checkpoint on Ctrl-C): /proc tells
-  const auto started = [&] {
-    int n = 0;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(parts + "/cases", ec)) {
-      if (!fs::exists(e.path() / "sweep_case.json")) continue;
-      const int child = read_json((e.path() / "sweep_case.json").string())["pid"];
-      n += run_catches_sigint(child) ? 1 : 0;
-    }
-    return n == 2;
-  };
-  ASSERT_TRUE(wait_for(started, 60)) << read_text(dir + "/log1");
+  ASSERT_TRUE(wait_for([&] { return cases_whose_child_catches_sigint(parts, "run") == 2; }, 60)) << read_text(dir + "/log1");
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130) << read_text(dir + "/log1");
@@ -161,15 +163,8 @@ TEST(SweepResume, CtrlCCheckpointsARunningBatchAndTheRerunResumesIt) {
   const pid_t ref = start_sievelab({"sweep", file, "--out", whole, "--batch", "2", "--quiet"}, dir + "/log0");
 
   const pid_t pid = start_sievelab({"sweep", file, "--out", parts, "--batch", "2"}, dir + "/log1");
-  const auto started = [&] {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(parts + "/cases", ec)) {
-      if (!fs::exists(e.path() / "sweep_case.json")) continue;
-      return run_catches_sigint(read_json((e.path() / "sweep_case.json").string())["pid"], "batch");
-    }
-    return false;
-  };
-  ASSERT_TRUE(wait_for(started, 60)) << read_text(dir + "/log1");
+  // the batch's one child running, with its SIGINT handler in place
+  ASSERT_TRUE(wait_for([&] { return cases_whose_child_catches_sigint(parts, "batch") == 2; }, 60)) << read_text(dir + "/log1");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130) << read_text(dir + "/log1");
