@@ -13,6 +13,7 @@
 #include "core/format_number.hpp"
 #include "core/io/archive.hpp"
 #include "core/io/atomic_write.hpp"
+#include "core/io/paths.hpp"
 #include "core/progress.hpp"
 #include "core/run/feeder.hpp"
 #include "core/run/percolation_tracker.hpp"
@@ -231,8 +232,9 @@ struct SceneDriver {
   void retire(const RetiredScene& r, int nscenes) {
     failed = "taken out of its batch of " + std::to_string(nscenes) + " scenes: " + r.reason +
              " (particle tags are the batch world's)";
-    write_error(paths, "simulation", failed, scene, opt, nscenes);
+    write_failure(nscenes);
   }
+  void write_failure(int nscenes) const { write_error(paths, "simulation", failed, scene, opt, nscenes); }
 
   void on_sample(double t) {
     if (!failed.empty()) return;
@@ -382,7 +384,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     ArchiveWriter w;
     sim.save_state(w);
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
-    nlohmann::json batch = nlohmann::json::array();
+    nlohmann::json batch = nlohmann::json::array();  // a batch's scenes: directory, failure, tags
     for (std::size_t k = 0; k < drivers.size(); ++k) {
       const SceneDriver& d = drivers[k];
       const std::string pre = prefix(k);
@@ -395,8 +397,8 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
       nlohmann::json fs = nlohmann::json::array();
       for (const Feeder& f : d.feeders) fs.push_back(f.state());
       w.put_string(pre + "feeders", fs.dump());
-      batch.push_back({{"out", fs::absolute(d.paths.dir).lexically_normal().string()}, {"failed", d.failed},
-                       {"tags", d.tags.globals()}});
+      if (!alone)
+        batch.push_back({{"out", absolute_normal_path(d.paths.dir)}, {"failed", d.failed}, {"tags", d.tags.globals()}});
     }
     if (!alone) w.put_string("batch", batch.dump());
     write_file_atomic(one.paths.checkpoint(), w.bytes());
@@ -422,7 +424,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
       if (r.string(prefix(k) + "scene") != d.scene.resolved_json)
         throw InputError(what + ": was written for a different scene (or different overrides) than " +
                          (alone ? d.opt.scene_source : "case " + std::to_string(k) + " of the batch"));
-      if (!alone && batch[k]["out"].get<std::string>() != fs::absolute(d.paths.dir).lexically_normal().string())
+      if (!alone && batch[k]["out"].get<std::string>() != absolute_normal_path(d.paths.dir))
         throw InputError(what + ": case " + std::to_string(k) + " of the batch wrote to " +
                          batch[k]["out"].get<std::string>() + ", not " + d.paths.dir);
     }
@@ -436,6 +438,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
       else
         for (const int t : batch[k]["tags"]) d.tags.add(t);
       if (!alone) d.failed = batch[k]["failed"].get<std::string>();
+      if (!d.failed.empty()) d.write_failure(static_cast<int>(drivers.size()));  // run_batch cleared error.json
       if (d.perc) d.perc->restore(nlohmann::json::parse(r.string(pre + "percolation")));
       if (d.screen) d.screen->restore(nlohmann::json::parse(r.string(pre + "screen")));
       const nlohmann::json fs = nlohmann::json::parse(r.string(pre + "feeders"));

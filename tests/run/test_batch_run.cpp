@@ -123,6 +123,8 @@ TEST(BatchRun, AStoppedBatchResumesWhereItStopped) {
   EXPECT_FALSE(second[0].completed);
   EXPECT_NE(second[0].error.find("taken out of its batch"), std::string::npos) << second[0].error;
   EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/summary.json"));
+  const std::string err = test::read_text(opt[0].out_dir + "/error.json");  // kept through the resume
+  EXPECT_NE(err.find("taken out of its batch of 3 scenes"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/checkpoint.svl"));
   EXPECT_FALSE(std::filesystem::exists(opt[0].out_dir + "/batch_checkpoint.json"));
   for (int k : {1, 2}) {
