@@ -401,12 +401,14 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
         batch.push_back({{"out", absolute_normal_path(d.paths.dir)}, {"failed", d.failed}, {"tags", d.tags.globals()}});
     }
     if (!alone) w.put_string("batch", batch.dump());
-    write_file_atomic(one.paths.checkpoint(), w.bytes());
+    // the list first: killed between the two writes, a list without a checkpoint is ignored (the case is
+    // pending), while a batch checkpoint without its list would be taken for a single run's
     if (!alone) {
       nlohmann::json dirs = nlohmann::json::array();
       for (const auto& b : batch) dirs.push_back(b["out"]);
       write_file_atomic(one.paths.batch_checkpoint_list(), nlohmann::json{{"scenes", dirs}}.dump(1) + "\n");
     }
+    write_file_atomic(one.paths.checkpoint(), w.bytes());
     for (const SceneDriver& d : drivers)
       if (d.failed.empty()) d.write_series_files();
   };
