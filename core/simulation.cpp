@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "kokkos_kernels/contact_history.hpp"
 #include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/walls.hpp"
 
@@ -478,6 +479,14 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   View<const int*> count = sorted.cell_count;
   NeighborList& fresh = spare_list_;  // the list before this one, reused where its shape fits
   fresh.capacity = std::max(fresh.capacity, list_.capacity);
+  // On the host (no spares kept) the old list's live history is packed and the old list freed before the
+  // new one is built, so a rebuild never holds two padded lists (kokkos_kernels/contact_history.hpp).
+  const bool packed = friction_ && !keep_spares_;
+  PackedHistory old_hist;
+  if (packed) {
+    old_hist = pack_history(list_, np_ + ndrop);
+    list_.release();
+  }
   for (;;) {
     fresh.fit(np_);
     const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
@@ -485,7 +494,9 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
     fresh.capacity = need + need / 4 + 1;
   }
   profile_.mark(StepProfile::RebuildList);
-  if (friction_) {
+  if (packed) {
+    remap_history(old_hist, perm_c, fresh, np_);
+  } else if (friction_) {
     remap_history(list_, perm_c, fresh, np_);
   } else {
     Kokkos::deep_copy(fresh.hist, 0.0);
