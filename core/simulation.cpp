@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "kokkos_kernels/contact_history.hpp"
 #include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/reduce_to_device.hpp"
 #include "kokkos_kernels/walls.hpp"
 
 namespace sievelab {
@@ -36,17 +37,15 @@ void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, con
     (void)min_blocks;  // host backends: no launch bounds
 #ifdef KOKKOS_ENABLE_CUDA
     if (min_blocks == 2) {
-      Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 2>>(0, np), k,
-                              Kokkos::Max<double, MemSpace>(out));
+      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 2>>(0, np), k, out);
       return;
     }
     if (min_blocks == 4) {
-      Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 4>>(0, np), k,
-                              Kokkos::Max<double, MemSpace>(out));
+      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 4>>(0, np), k, out);
       return;
     }
 #endif
-    Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic>(0, np), k, Kokkos::Max<double, MemSpace>(out));
+    reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic>(0, np), k, out);
   };
   if (a && b) run(Tag<true, true>{});
   else if (a) run(Tag<true, false>{});
@@ -58,8 +57,7 @@ template <class Kernel>
 void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const DeviceScalar& out) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    Kokkos::parallel_reduce("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k,
-                            Kokkos::Max<double, MemSpace>(out));
+    reduce_max_to_device("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k, out);
   };
   if (m) {
     if (f && r) run(TagWall<true, true, true>{});
@@ -201,6 +199,12 @@ Simulation::Simulation(SystemSpec&& spec, const SimOptions& options) : spec_(std
   upload(spec_);
   update_scenes();
   std::vector<ParticleSpec>().swap(spec_.particles);  // the state lives in the Views from here on (freed, not just cleared)
+  // the neighbour list only now, after the particle specs are freed: the set-up never holds both (the
+  // peak of the memory per particle of a run whose rebuilds allocate nothing)
+  list_.capacity = 8;
+  list_.neigh = View<int**>("neigh", np_, list_.capacity);
+  list_.nnum = IntView("nnum", np_);
+  list_.hist = HistoryView("pair_hist", np_, list_.capacity);
   flags_ = View<StepFlags>("step_flags");
   flags_host_ = Kokkos::create_mirror_view(flags_);
   rebuild_neighbors();
@@ -238,11 +242,6 @@ void Simulation::upload(const SystemSpec& spec) {
   for (int k = 0; k < nwalls_; ++k) hwalls(k) = spec.walls[k];
   Kokkos::deep_copy(walls_, hwalls);
   motion_ = View<WallMotion*>("wall_motion", std::max(nwalls_, 1));
-
-  list_.capacity = 8;
-  list_.neigh = View<int**>("neigh", np_, list_.capacity);
-  list_.nnum = IntView("nnum", np_);
-  list_.hist = HistoryView("pair_hist", np_, list_.capacity);
   bind_scatter();
 }
 
@@ -478,15 +477,18 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   View<const SortIndex*> start = sorted.cell_start;
   View<const int*> count = sorted.cell_count;
   NeighborList& fresh = spare_list_;  // the list before this one, reused where its shape fits
-  fresh.capacity = std::max(fresh.capacity, list_.capacity);
-  // On the host (no spares kept) the old list's live history is packed and the old list freed before the
-  // new one is built, so a rebuild never holds two padded lists (kokkos_kernels/contact_history.hpp).
+  const int capacity = std::max(fresh.capacity, list_.capacity);
+  // On the host (no spares kept) the old list's live history is packed, and the new list is built in the
+  // old list's arrays (where the shape fits), so a rebuild neither holds two padded lists nor allocates one
+  // (kokkos_kernels/contact_history.hpp).
   const bool packed = friction_ && !keep_spares_;
   PackedHistory old_hist;
   if (packed) {
     old_hist = pack_history(list_, np_ + ndrop);
+    std::swap(fresh, list_);
     list_.release();
   }
+  fresh.capacity = capacity;
   for (;;) {
     fresh.fit(np_);
     const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);

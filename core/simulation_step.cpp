@@ -6,6 +6,7 @@
 // simulation.cpp, keep the contraction.
 #include "core/simulation.hpp"
 #include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/reduce_to_device.hpp"
 
 namespace sievelab {
 
@@ -26,7 +27,7 @@ void Simulation::step(long n) {
     // The one host synchronisation of a step: this kick-drift's monitor, and the overlap ratios the last
     // step's force kernels left (checked here, one kick-drift late, so that no launch waits on them).
     const View<StepMonitor> mon_dev(&flags_.data()->mon);  // member addresses: nothing is read on the host
-    Kokkos::parallel_reduce("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon_dev);
+    reduce_to_device("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon_dev);
     Kokkos::deep_copy(flags_host_, flags_);
     if (forces_unchecked_) check_ratios();
     const StepMonitor mon = flags_host_().mon;

@@ -21,6 +21,7 @@ struct NeighborList {
     const bool fits = (at_least ? neigh.extent(0) >= rows : neigh.extent(0) == rows) &&
                       neigh.extent(1) == static_cast<std::size_t>(capacity);
     if (fits) return;
+    release();  // the old arrays go before the new ones come (their contents are rebuilt anyway)
     neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), n, capacity);
     nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), n);
     hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), n, capacity);
