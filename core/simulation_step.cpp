@@ -27,7 +27,16 @@ void Simulation::step(long n) {
     // The one host synchronisation of a step: this kick-drift's monitor, and the overlap ratios the last
     // step's force kernels left (checked here, one kick-drift late, so that no launch waits on them).
     const View<StepMonitor> mon_dev(&flags_.data()->mon);  // member addresses: nothing is read on the host
-    reduce_to_device("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace>(0, np_), kd, mon_dev);
+    auto run = [&](auto tag) {
+      reduce_to_device("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace, decltype(tag)>(0, np_), kd, mon_dev);
+    };
+    if (ip.closing_kick) {
+      if (ip.lock_rotation) run(TagKickDrift<true, true>{});
+      else run(TagKickDrift<true, false>{});
+    } else {
+      if (ip.lock_rotation) run(TagKickDrift<false, true>{});
+      else run(TagKickDrift<false, false>{});
+    }
     Kokkos::deep_copy(flags_host_, flags_);
     if (forces_unchecked_) check_ratios();
     const StepMonitor mon = flags_host_().mon;

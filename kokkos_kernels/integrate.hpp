@@ -39,35 +39,58 @@ struct IntegrateParams {
 // and the same arithmetic: one pass over the rows per step instead of two, and the same numbers.
 // moved(s) is set for a scene s of which some particle moved more than rebuild_join·skin/2 since its last
 // build; the monitor's largest displacement says whether some scene must be rebuilt.
+template <bool ClosingKick, bool LockRotation>
+struct TagKickDrift {};
+
 struct KickDriftKernel {
+  using value_type = StepMonitor;  // (the tagged operator is a template: Kokkos cannot deduce it)
   VecView x, v, w, force, torque, x_build;
   ScalarView inv_mass, inv_inertia, w_inv_norm;
   IntView scene, moved;
   IntegrateParams p;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, StepMonitor& mon) const {
+  // The row is read into registers first and written once: the views may alias as far as the compiler knows,
+  // so reading as it writes would reload every value after every store. The two run-time switches are tags
+  // (the closing kick is on for every step but a call's first; rotation is locked in the friction tests).
+  template <bool ClosingKick, bool LockRotation>
+  KOKKOS_INLINE_FUNCTION void operator()(TagKickDrift<ClosingKick, LockRotation>, const int i,
+                                         StepMonitor& mon) const {
     const double h = 0.5 * p.dt;
+    const double im = inv_mass(i), ii = inv_inertia(i);
+    double f[3], t[3], va[3], wa[3], xa[3], xb[3];
+    for (int a = 0; a < 3; ++a) {
+      f[a] = force(i, a);
+      t[a] = torque(i, a);
+      va[a] = v(i, a);
+      wa[a] = w(i, a);
+      xa[a] = x(i, a);
+      xb[a] = x_build(i, a);
+    }
     double d2 = 0.0;
     bool bad = false;
     for (int a = 0; a < 3; ++a) {
-      double va = v(i, a);
-      double wa = w(i, a);
-      if (p.closing_kick) {
-        va += h * (force(i, a) * inv_mass(i) + p.g[a]);
-        wa += h * torque(i, a) * inv_inertia(i);
+      if (ClosingKick) {
+        va[a] += h * (f[a] * im + p.g[a]);
+        wa[a] += h * t[a] * ii;
       }
-      va = va + h * (force(i, a) * inv_mass(i) + p.g[a]);
-      v(i, a) = va;
-      const double xa = x(i, a) + p.dt * va;
-      x(i, a) = xa;
-      const double da = xa - x_build(i, a);
+      va[a] = va[a] + h * (f[a] * im + p.g[a]);
+      xa[a] = xa[a] + p.dt * va[a];
+      const double da = xa[a] - xb[a];
       d2 += da * da;
-      if (!(xa == xa) || !(va == va) || Kokkos::Experimental::fabs(xa) > 1e30) bad = true;
-      if (!p.lock_rotation) w(i, a) = wa + h * torque(i, a) * inv_inertia(i);
+      if (!(xa[a] == xa[a]) || !(va[a] == va[a]) || Kokkos::Experimental::fabs(xa[a]) > 1e30) bad = true;
+      if (!LockRotation) wa[a] = wa[a] + h * t[a] * ii;
+    }
+    for (int a = 0; a < 3; ++a) {
+      v(i, a) = va[a];
+      x(i, a) = xa[a];
+      if (!LockRotation) w(i, a) = wa[a];
       force(i, a) = 0.0;  // used: the force kernels accumulate this step's forces from zero
       torque(i, a) = 0.0;
     }
-    const double w2 = w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2);
+    // (with rotation locked, w keeps its value and wa is not written back: the closing kick's update of it,
+    // as in KickKernel, is never stored)
+    const double w2 = LockRotation ? w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2)
+                                   : wa[0] * wa[0] + wa[1] * wa[1] + wa[2] * wa[2];
     w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
     if (d2 > p.join_skin2) moved(scene(i)) = 1;  // every writer writes 1
