@@ -3,9 +3,11 @@
 // rebuilt. Size ratios 1:4 (screen feeds) and 1:20 (percolation bed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
+#include "kokkos_kernels/contact_history.hpp"
 #include "tests/dem/helpers.hpp"
 
 using namespace sievelab;
@@ -82,3 +84,88 @@ void check(double ratio, int n, std::array<bool, 3> periodic) {
 TEST(NeighborList, EqualsBruteForcePolydisperse1to4Periodic) { check(4, 1500, {true, true, false}); }
 TEST(NeighborList, EqualsBruteForcePolydisperse1to20Periodic) { check(20, 1500, {true, true, true}); }
 TEST(NeighborList, EqualsBruteForceOpenBox) { check(4, 800, {false, false, false}); }
+
+// The packed history a host rebuild keeps (kokkos_kernels/contact_history.hpp) carries the same ξ as the padded
+// list it came from: a random list (half of the slots live, some with ξ exactly zero), a random permutation of
+// the rows, and a new list that holds the old pairs in either order plus new ones; both remaps must agree bit for
+// bit, slot by slot (a pair found under its partner's row comes back negated, a new pair as zero).
+TEST(NeighborList, PackedHistoryRemapsAsThePaddedList) {
+  const int n = 400, cap = 10;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  NeighborList old;
+  old.capacity = cap;
+  old.fit(n);
+  auto on = Kokkos::create_mirror_view(old.neigh);
+  auto onum = Kokkos::create_mirror_view(old.nnum);
+  auto oh = Kokkos::create_mirror_view(old.hist);
+  std::vector<std::set<int>> partners(n);
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    for (int t = 0; t < cap; ++t) {
+      const int j = i + 1 + static_cast<int>(rng() % 40);
+      if (j >= n || partners[i].count(j)) continue;
+      partners[i].insert(j);
+      on(i, c) = j;
+      const int kind = static_cast<int>(rng() % 3);  // live, exactly zero, live
+      for (int d = 0; d < 3; ++d) oh(i, c, d) = kind == 1 ? 0.0 : U(rng);
+      ++c;
+    }
+    onum(i) = c;
+  }
+  Kokkos::deep_copy(old.neigh, on);
+  Kokkos::deep_copy(old.nnum, onum);
+  Kokkos::deep_copy(old.hist, oh);
+
+  std::vector<int> perm_h(n);  // new row -> old row
+  for (int k = 0; k < n; ++k) perm_h[k] = k;
+  std::shuffle(perm_h.begin(), perm_h.end(), rng);
+  std::vector<int> new_of_old(n);
+  for (int k = 0; k < n; ++k) new_of_old[perm_h[k]] = k;
+  View<SortIndex*> perm("perm", n);
+  auto hp = Kokkos::create_mirror_view(perm);
+  for (int k = 0; k < n; ++k) hp(k) = static_cast<SortIndex>(perm_h[k]);
+  Kokkos::deep_copy(perm, hp);
+
+  // The new list: every old pair (in the new rows, under either partner) and some new pairs.
+  NeighborList fresh;
+  fresh.capacity = 2 * cap + 4;
+  fresh.fit(n);
+  auto nn = Kokkos::create_mirror_view(fresh.neigh);
+  auto nnum = Kokkos::create_mirror_view(fresh.nnum);
+  for (int k = 0; k < n; ++k) nnum(k) = 0;
+  for (int io = 0; io < n; ++io)
+    for (int jo : partners[io]) {
+      int a = new_of_old[io], b = new_of_old[jo];
+      if (rng() % 2) std::swap(a, b);
+      nn(a, nnum(a)++) = b;
+    }
+  for (int k = 0; k < n; ++k)
+    if (nnum(k) < fresh.capacity) nn(k, nnum(k)++) = (k + 1 + static_cast<int>(rng() % (n - 1))) % n;  // mostly new
+  Kokkos::deep_copy(fresh.neigh, nn);
+  Kokkos::deep_copy(fresh.nnum, nnum);
+
+  View<const SortIndex*> perm_c = perm;
+  remap_history(old, perm_c, fresh, n);
+  const auto padded = Kokkos::create_mirror(fresh.hist);  // a copy (a mirror view would be the same array here)
+  Kokkos::deep_copy(padded, fresh.hist);
+  const PackedHistory packed = pack_history(old, n);
+  Kokkos::deep_copy(fresh.hist, -7.0);  // every slot must be written again
+  remap_history(packed, perm_c, fresh, n);
+  const auto from_packed = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fresh.hist);
+
+  long live = 0, checked = 0, negated = 0;
+  for (int k = 0; k < n; ++k)
+    for (int s = 0; s < nnum(k); ++s)
+      for (int d = 0; d < 3; ++d) {
+        const double a = padded(k, s, d);
+        ASSERT_EQ(from_packed(k, s, d), padded(k, s, d)) << "row " << k << " slot " << s;
+        ++checked;
+        live += a != 0.0;
+        const int io = perm_h[k], jo = perm_h[nn(k, s)];
+        negated += d == 0 && a != 0.0 && io > jo;  // found under the partner's row
+      }
+  EXPECT_GT(live, 1000);    // the comparison is not of zeros only
+  EXPECT_GT(negated, 100);  // and covers pairs stored under the partner
+  EXPECT_GT(checked, 3 * n * cap / 2);
+}
