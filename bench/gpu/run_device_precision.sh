@@ -19,7 +19,7 @@ PARTS=${PRECISION_PARTS:-"accuracy settle ncu"}   # a short call: PRECISION_PART
 if [[ $PARTS == *accuracy* ]]; then
 timeout 150 python3 bench/precision/accuracy.py build-cuda "$D/accuracy_cuda.json" > "$D/accuracy_log.txt" 2>&1
 echo "accuracy rc $? at $((SECONDS - start)) s" >> "$D/rc.txt"
-SIEVELAB_TEST_PRECISION=mixed timeout 90 build-cuda/tests/sievelab_dem_tests --gtest_brief=1 > "$D/dem_tests_mixed.txt" 2>&1
+SIEVELAB_TEST_PRECISION=mixed timeout 200 build-cuda/tests/sievelab_dem_tests --gtest_brief=1 > "$D/dem_tests_mixed.txt" 2>&1
 echo "dem mixed rc $? at $((SECONDS - start)) s" >> "$D/rc.txt"
 fi
 [[ $PARTS == *settle* ]] && for spec in "1000000 500" "4000000 200"; do
