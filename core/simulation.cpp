@@ -478,13 +478,14 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   View<const int*> count = sorted.cell_count;
   NeighborList& fresh = spare_list_;  // the list before this one, reused where its shape fits
   const int capacity = std::max(fresh.capacity, list_.capacity);
-  // On the host (no spares kept) the old list's live history is packed, and the new list is built in the
-  // old list's arrays (where the shape fits), so a rebuild neither holds two padded lists nor allocates one
-  // (kokkos_kernels/contact_history.hpp).
-  const bool packed = friction_ && !keep_spares_;
+  // On the host (no spares kept) the new list is built in the old list's arrays (where the shape fits), after
+  // the old list's live history is packed (kokkos_kernels/contact_history.hpp): a rebuild neither holds two
+  // padded lists nor allocates one.
+  const bool reuse = !keep_spares_;
+  const bool packed = reuse && friction_;
   PackedHistory old_hist;
-  if (packed) {
-    old_hist = pack_history(list_, np_ + ndrop);
+  if (packed) old_hist = pack_history(list_, np_ + ndrop);
+  if (reuse) {
     std::swap(fresh, list_);
     list_.release();
   }
