@@ -90,6 +90,7 @@ void carry_and_store_sub_lists(const NeighborList& sub, const NeighborList& list
   const IntView snum = sub.nnum;
   const HistoryView sh = sub.hist;
   const NeighborList old = list;
+  const PaddedRows old_rows{old.neigh, old.nnum, old.hist};
   Kokkos::parallel_for(
       "sievelab::sub_history", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
         const int r = local(k);
@@ -99,7 +100,7 @@ void carry_and_store_sub_lists(const NeighborList& sub, const NeighborList& list
             continue;
           }
           const int kj = sub0(r) + (sn(k, s) - row0(r));  // the partner's entry (same scene)
-          carry_pair_history(old.neigh, old.nnum, old.hist, old_row(k), old_row(kj), sh, k, s);
+          carry_pair_history(old_rows, old_row(k), old_row(kj), sh, k, s);
         }
       });
   Kokkos::parallel_for(

@@ -56,35 +56,19 @@ inline PackedHistory pack_history(const NeighborList& list, int np) {
   return p;
 }
 
-// remap_history from packed rows: a pair found under either partner keeps its ξ (ξ_ji = −ξ_ij), a new pair
-// starts at zero.
+// The packed rows as carry_pair_history reads them (neighbor_list.hpp).
+struct PackedRows {
+  View<int*> start, partner_of;
+  View<double* [3]> xis;
+  KOKKOS_INLINE_FUNCTION int begin(int r) const { return start(r); }
+  KOKKOS_INLINE_FUNCTION int end(int r) const { return start(r + 1); }
+  KOKKOS_INLINE_FUNCTION int partner(int, int e) const { return partner_of(e); }
+  KOKKOS_INLINE_FUNCTION double xi(int, int e, int c) const { return xis(e, c); }
+};
+
+// remap_history from packed rows: a pair found under either partner keeps its ξ, a new pair starts at zero.
 inline void remap_history(const PackedHistory& old, const View<const SortIndex*>& perm, NeighborList& list, int np) {
-  auto start = old.start;
-  auto partner = old.partner;
-  auto oxi = old.xi;
-  auto nn = list.neigh;
-  auto nnum = list.nnum;
-  auto nh = list.hist;
-  Kokkos::parallel_for(
-      "sievelab::remap_packed_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
-        const int io = static_cast<int>(perm(i));
-        for (int s = 0; s < nnum(i); ++s) {
-          const int jo = static_cast<int>(perm(nn(i, s)));
-          double h[3] = {0, 0, 0};
-          bool found = false;
-          for (int e = start(io); e < start(io + 1) && !found; ++e)
-            if (partner(e) == jo) {
-              for (int c = 0; c < 3; ++c) h[c] = oxi(e, c);
-              found = true;
-            }
-          for (int e = start(jo); e < start(jo + 1) && !found; ++e)
-            if (partner(e) == io) {
-              for (int c = 0; c < 3; ++c) h[c] = -oxi(e, c);
-              found = true;
-            }
-          for (int c = 0; c < 3; ++c) nh(i, s, c) = h[c];
-        }
-      });
+  remap_history(PackedRows{old.start, old.partner, old.xi}, perm, list, np);
 }
 
 }  // namespace sievelab

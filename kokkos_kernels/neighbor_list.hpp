@@ -279,43 +279,54 @@ inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, 
   return max_count;
 }
 
-// Carries the tangential history across a rebuild. The old list is indexed in the old order; perm maps new
-// index → old index. A pair found under either partner keeps its ξ (ξ_ji = −ξ_ij).
-// The tangential history the old list holds for the pair of old rows (io, jo): found under either partner
-// (ξ_ji = −ξ_ij), zero for a new pair; written to slot s of row k of `nh`.
-KOKKOS_INLINE_FUNCTION void carry_pair_history(const View<int**>& on, const IntView& onum, const HistoryView& oh,
-                                               int io, int jo, const HistoryView& nh, int k, int s) {
-  double h0 = 0, h1 = 0, h2 = 0;
+// The old list's rows as carry_pair_history reads them: entries begin(r) .. end(r) − 1 of row r, each a partner
+// and its ξ. PaddedRows is a padded list (slot t of row r); PackedRows (contact_history.hpp) packed rows.
+struct PaddedRows {
+  View<int**> neigh;
+  IntView nnum;
+  HistoryView hist;
+  KOKKOS_INLINE_FUNCTION int begin(int) const { return 0; }
+  KOKKOS_INLINE_FUNCTION int end(int r) const { return nnum(r); }
+  KOKKOS_INLINE_FUNCTION int partner(int r, int e) const { return neigh(r, e); }
+  KOKKOS_INLINE_FUNCTION double xi(int r, int e, int c) const { return hist(r, e, c); }
+};
+
+// Carries the tangential history across a rebuild: the ξ the old rows hold for the pair of old rows (io, jo),
+// found under either partner (ξ_ji = −ξ_ij), zero for a new pair; written to slot s of row k of `nh`.
+template <class Rows>
+KOKKOS_INLINE_FUNCTION void carry_pair_history(const Rows& old, int io, int jo, const HistoryView& nh, int k, int s) {
+  double h[3] = {0, 0, 0};
   bool found = false;
-  for (int t = 0; t < onum(io) && !found; ++t)
-    if (on(io, t) == jo) {
-      h0 = oh(io, t, 0), h1 = oh(io, t, 1), h2 = oh(io, t, 2);
+  for (int e = old.begin(io); e < old.end(io) && !found; ++e)
+    if (old.partner(io, e) == jo) {
+      for (int c = 0; c < 3; ++c) h[c] = old.xi(io, e, c);
       found = true;
     }
-  for (int t = 0; t < onum(jo) && !found; ++t)
-    if (on(jo, t) == io) {
-      h0 = -oh(jo, t, 0), h1 = -oh(jo, t, 1), h2 = -oh(jo, t, 2);
+  for (int e = old.begin(jo); e < old.end(jo) && !found; ++e)
+    if (old.partner(jo, e) == io) {
+      for (int c = 0; c < 3; ++c) h[c] = -old.xi(jo, e, c);
       found = true;
     }
-  nh(k, s, 0) = h0;
-  nh(k, s, 1) = h1;
-  nh(k, s, 2) = h2;
+  for (int c = 0; c < 3; ++c) nh(k, s, c) = h[c];
 }
 
-inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, NeighborList& list,
-                          int np) {
-  auto on = old_list.neigh;
-  auto onum = old_list.nnum;
-  auto oh = old_list.hist;
+// Writes the history of every slot of `list` (rows in the new order; perm maps new row → old row) from the
+// old rows.
+template <class Rows>
+inline void remap_history(const Rows& old, const View<const SortIndex*>& perm, NeighborList& list, int np) {
   auto nn = list.neigh;
   auto nnum = list.nnum;
   auto nh = list.hist;
   Kokkos::parallel_for(
       "sievelab::remap_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
         const int io = static_cast<int>(perm(i));
-        for (int s = 0; s < nnum(i); ++s)
-          carry_pair_history(on, onum, oh, io, static_cast<int>(perm(nn(i, s))), nh, i, s);
+        for (int s = 0; s < nnum(i); ++s) carry_pair_history(old, io, static_cast<int>(perm(nn(i, s))), nh, i, s);
       });
+}
+
+inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, NeighborList& list,
+                          int np) {
+  remap_history(PaddedRows{old_list.neigh, old_list.nnum, old_list.hist}, perm, list, np);
 }
 
 }  // namespace sievelab
