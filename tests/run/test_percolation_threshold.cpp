@@ -12,6 +12,8 @@
 // margin: most fines pass at 0.10 (> 75 %), a clear majority of two beds' 80 fines at 0.13 (> 60 %, σ of
 // the pooled fraction 0.05), and almost none above it (< 5 %: a fine larger than every throat cannot
 // pass however the bed is arranged; measured 0–2.5 % on every backend).
+// The full-size bed (20 D deep, 500 fines, docs/results.md) traps more: 89 % pass at 0.10 and 61 % at 0.13
+// with μs = 0.3 (the fines crowd near its top), 92 % at 0.13 with μs = 0.1; 1.4 % and 0 % at 0.17 and 0.20.
 #include <gtest/gtest.h>
 
 #include <cstdio>
