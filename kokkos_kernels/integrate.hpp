@@ -67,7 +67,6 @@ struct KickDriftKernel {
       xb[a] = x_build(i, a);
     }
     double d2 = 0.0;
-    bool bad = false;
     for (int a = 0; a < 3; ++a) {
       if (ClosingKick) {
         va[a] += h * (f[a] * im + p.g[a]);
@@ -77,7 +76,6 @@ struct KickDriftKernel {
       xa[a] = xa[a] + p.dt * va[a];
       const double da = xa[a] - xb[a];
       d2 += da * da;
-      if (!(xa[a] == xa[a]) || !(va[a] == va[a]) || Kokkos::Experimental::fabs(xa[a]) > 1e30) bad = true;
       if (!LockRotation) wa[a] = wa[a] + h * t[a] * ii;
     }
     for (int a = 0; a < 3; ++a) {
@@ -92,6 +90,11 @@ struct KickDriftKernel {
     const double w2 = LockRotation ? w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2)
                                    : wa[0] * wa[0] + wa[1] * wa[1] + wa[2] * wa[2];
     w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
+    // One comparison finds a non-finite row: a NaN or infinite velocity makes the new position NaN or
+    // infinite, and a NaN or infinite position makes d2 NaN or infinite (x_build is finite), as does a
+    // position 1e30 m from where the row was built. (One test per row instead of nine: this kernel is
+    // bound by its instruction count on a CPU.)
+    const bool bad = !(d2 <= 1e60);
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
     if (d2 > p.join_skin2) moved(scene(i)) = 1;  // every writer writes 1
     if (bad) mon.nonfinite += 1;
