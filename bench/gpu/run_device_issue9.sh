@@ -8,7 +8,9 @@
 #   bench/gpu/run_device_issue9.sh ncu [N]  Nsight Compute's speed-of-light and memory sections of the force
 #                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
 #   bench/gpu/run_device_issue9.sh sweep SWEEP.toml [batch] [limit]   a chunk of a dataset sweep (issue 8),
-#                                           batched; its folder (snapshots left out) comes back as a tarball
+#                                           batched; its folder (snapshots and checkpoints left out) comes back
+#                                           as a tarball. To go on on a new machine, unpack it under runs/, delete
+#                                           the batch_checkpoint.json of unfinished cases, and carry runs/NAME
 # Results go to $OUT (or ./device-out).
 set -uo pipefail
 OUT=${OUT:-$PWD/device-out}
@@ -18,9 +20,12 @@ export LD_LIBRARY_PATH=$PWD/build-cuda/libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$OUT/gpu.txt" 2>&1
 case "${1:?tests|settle|batch}" in
   tests)
-    build-cuda/tests/sievelab_dem_tests > "$OUT/dem_tests.txt" 2>&1; echo "dem rc $?" >> "$OUT/rc.txt"
+    # the two executables side by side on the one GPU (small scenes, neither fills it): the wall time of
+    # the longer one instead of the sum
+    (build-cuda/tests/sievelab_dem_tests > "$OUT/dem_tests.txt" 2>&1; echo "dem rc $?" >> "$OUT/rc.txt") &
     build-cuda/tests/run/sievelab_run_tests --gtest_filter="${RUN_TESTS_FILTER:-*}" > "$OUT/run_tests.txt" 2>&1
-    echo "run rc $?" >> "$OUT/rc.txt" ;;
+    echo "run rc $?" >> "$OUT/rc.txt"
+    wait ;;
   settle)
     build-cuda/bench/bench_copy_bandwidth 4096 > "$OUT/copy.json" 2>&1
     for spec in "10000 4000" "100000 2000" "1000000 600" "4000000 300" "8000000 200"; do
@@ -55,10 +60,13 @@ case "${1:?tests|settle|batch}" in
   sweep)
     sweep=${2:?sweep file}
     dir=$PWD/runs/$(basename "$sweep" .toml)
-    # stopped (Ctrl-C: the running batch is lost, the finished ones are kept) in time for the tarball
+    # stopped (Ctrl-C: the running batch checkpoints, the finished ones are kept) in time for the tarball
     timeout -s INT -k 30 "${SWEEP_SECONDS:-480}" build-cuda/cli/sievelab sweep "$sweep" --out "$dir" --batch "${3:-64}" \
       --batch-size-spread 1.3 --limit "${4:-64}" > "$OUT/sweep_log.txt" 2>&1
     echo "sweep rc $?" >> "$OUT/rc.txt"
-    find "$dir" -name snapshots -type d -prune -exec rm -rf {} +  # first and last frame of every case: too big to carry
-    tar czf "$OUT/$(basename "$sweep" .toml)_chunk.tgz" -C "$(dirname "$dir")" "$(basename "$dir")" ;;
+    # the tables only: snapshots (first and last frame of every case) and the checkpoint of a batch that was
+    # stopped are too big to carry back (16 MiB a file); they stay on the machine, which resumes from them
+    # while it is warm
+    tar czf "$OUT/$(basename "$sweep" .toml)_chunk.tgz" --exclude=snapshots --exclude=checkpoint.svl \
+      -C "$(dirname "$dir")" "$(basename "$dir")" ;;
 esac

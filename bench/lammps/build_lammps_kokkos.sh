@@ -11,7 +11,8 @@
 #    build of finite-size particles) for 5 doubles per atom where the kernel stores 6 (x, y, z, type,
 #    radius, and the id): 5 -> 6 (found by the issue's author; without it the build kernel overruns).
 #  - the KOKKOS styles that a granular run does not use are left out (moved aside), so that nvcc compiles
-#    23 KOKKOS files instead of 127 (here the build took 2 h at nice 19, sharing the two cores with other runs).
+#    23 KOKKOS files instead of 127 (on the 2-core development machine the build took 45 min at nice 19 with the
+#    cores mostly free, 2 h when they were shared with other runs).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 DIR=${LAMMPS_DIR:-/work/lammps-src}
