@@ -242,7 +242,6 @@ void Simulation::upload(const SystemSpec& spec) {
   for (int k = 0; k < nwalls_; ++k) hwalls(k) = spec.walls[k];
   Kokkos::deep_copy(walls_, hwalls);
   motion_ = View<WallMotion*>("wall_motion", std::max(nwalls_, 1));
-  bind_scatter();
 }
 
 // Writes particles into rows [first_row, first_row + n) of the state (allocated), tags from first_tag.
@@ -471,7 +470,6 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
     Kokkos::deep_copy(s_.force, permuted(s_.force, perm));
     Kokkos::deep_copy(s_.torque, permuted(s_.torque, perm));
   }  // else zero (a step's kick-drift cleared them): nothing to sort
-  bind_scatter();
   profile_.mark(StepProfile::RebuildPermute);
 
   View<const SortIndex*> start = sorted.cell_start;
@@ -508,6 +506,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   if (!keep_spares_) fresh.release();
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
+  pair_blocks_planned_ = false;
   profile_.mark(StepProfile::RebuildHistory);
 }
 
@@ -523,13 +522,54 @@ void Simulation::reset_history() {
   Kokkos::deep_copy(s_.wall_hist, 0.0);
 }
 
+namespace {
+constexpr bool kScatterDuplicated =
+    std::is_same<Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type,
+                 Kokkos::Experimental::ScatterDuplicated>::value;
+constexpr bool kHostBackend = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+
+// The pair kernel of one precision, with the forces added straight into the arrays (Direct), in blocks.
+// Host backends only (use_pair_blocks): not even compiled for a GPU.
+template <class Real>
+void pair_forces_in_blocks(const char* name, const PairForceData& pk, const PairBlocks& blocks, int np,
+                           bool friction, bool rolling, const DeviceScalar& out) {
+  if constexpr (kHostBackend) {
+    const PairForceKernelT<Real, true> k{pk};
+    auto run = [&](auto tag) { Kokkos::deep_copy(out, run_pair_blocks<decltype(tag)>(name, k, blocks, np)); };
+    if (friction && rolling) run(TagPair<true, true>{});
+    else if (friction) run(TagPair<true, false>{});
+    else if (rolling) run(TagPair<false, true>{});
+    else run(TagPair<false, false>{});
+  } else {
+    (void)name, (void)pk, (void)blocks, (void)np, (void)friction, (void)rolling, (void)out;
+  }
+}
+}  // namespace
+
+bool Simulation::use_pair_blocks() {
+  if (!kHostBackend || opt_.pair_blocks == 0 || (opt_.pair_blocks < 0 && !kScatterDuplicated)) {
+    pair_blocks_ = PairBlocks{};
+    pair_blocks_planned_ = true;
+    return false;
+  }
+  if (!pair_blocks_planned_) {
+    const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
+    pair_blocks_ = plan_pair_blocks(max_pair_span(list_.neigh, list_.nnum, np_), np_, per_color);
+    pair_blocks_planned_ = true;
+  }
+  return pair_blocks_.blocks > 0;
+}
+
 void Simulation::compute_forces(double history_dt) {
   // Force and torque arrays are zero here: the kick-drift kernel cleared them after using them (and the
   // constructor allocates them zeroed). Per-thread copies of a duplicated ScatterView are cleared here.
-  using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
-  if (std::is_same<Dup, Kokkos::Experimental::ScatterDuplicated>::value) {
-    force_scatter_.reset_except(s_.force);
-    torque_scatter_.reset_except(s_.torque);
+  const bool blocks = use_pair_blocks();
+  if (!blocks) {
+    bind_scatter();
+    if (kScatterDuplicated) {
+      force_scatter_.reset_except(s_.force);
+      torque_scatter_.reset_except(s_.torque);
+    }
   }
   PairForceData pk;
   pk.x = s_.x;
@@ -543,21 +583,35 @@ void Simulation::compute_forces(double history_dt) {
   pk.nnum = list_.nnum;
   pk.hist = list_.hist;
   pk.coeffs = coeffs_;
-  pk.force = force_scatter_;
-  pk.torque = torque_scatter_;
+  if (blocks) {
+    pk.force_direct = DirectVec(s_.force);
+    pk.torque_direct = DirectVec(s_.torque);
+  } else {
+    pk.force = force_scatter_;
+    pk.torque = torque_scatter_;
+  }
   pk.box = box_;
   pk.dt = history_dt;
   pk.scene = s_.scene_id;
   pk.scene_ratio = scene_ratio_;
   pk.limit = opt_.max_overlap_ratio;
-  if (opt_.precision == Precision::Mixed)
-    reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk}, np_,
-                                                   friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks);
-  else
-    reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", PairForceKernel{pk}, np_, friction_, rolling_,
-                                           flag_scalar(0), opt_.pair_min_blocks);
-  Kokkos::Experimental::contribute(s_.force, force_scatter_);
-  Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
+  if (blocks) ++block_evaluations_;
+  if (blocks && opt_.precision == Precision::Mixed) {
+    pair_forces_in_blocks<float>("sievelab::pair_forces_mixed_blocks", pk, pair_blocks_, np_, friction_, rolling_,
+                                 flag_scalar(0));
+  } else if (blocks) {
+    pair_forces_in_blocks<double>("sievelab::pair_forces_blocks", pk, pair_blocks_, np_, friction_, rolling_,
+                                  flag_scalar(0));
+  } else {
+    if (opt_.precision == Precision::Mixed)
+      reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk},
+                                                     np_, friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks);
+    else
+      reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", PairForceKernel{pk}, np_, friction_, rolling_,
+                                             flag_scalar(0), opt_.pair_min_blocks);
+    Kokkos::Experimental::contribute(s_.force, force_scatter_);
+    Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
+  }
   profile_.mark(StepProfile::PairForces);
   if (nwalls_ > 0) {
     WallForceKernel wk;
@@ -926,8 +980,8 @@ std::size_t Simulation::bytes_per_particle() const {
   const std::size_t state = 6 * 3 * sizeof(double) + 5 * sizeof(double) + 4 * sizeof(int);
   const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double);
   const std::size_t list = static_cast<std::size_t>(list_.capacity) * (sizeof(int) + 3 * sizeof(double)) + sizeof(int);
-  using Dup = Kokkos::Impl::Experimental::DefaultDuplication<ExecSpace>::type;
-  const bool duplicated = std::is_same<Dup, Kokkos::Experimental::ScatterDuplicated>::value;
+  // (the per-thread force copies of OpenMP, unless the pair forces of the current list run in blocks)
+  const bool duplicated = kScatterDuplicated && !(pair_blocks_planned_ && pair_blocks_.blocks > 0);
   const std::size_t scatter = duplicated ? 2 * 3 * sizeof(double) * ExecSpace::concurrency() : 0;
   return state + walls + list + scatter;
 }

@@ -8,6 +8,7 @@
 #include "core/system.hpp"
 #include "kokkos_kernels/integrate.hpp"
 #include "kokkos_kernels/neighbor_list.hpp"
+#include "kokkos_kernels/pair_blocks.hpp"
 #include "kokkos_kernels/pair_forces.hpp"
 
 namespace sievelab {
@@ -48,6 +49,12 @@ struct SimOptions {
   // CUDA only: launch the pair kernel with Kokkos::LaunchBounds<256, pair_min_blocks> (0: none; 2 or 4),
   // capping its registers so that more blocks fit on an SM (a tuning knob for bench_settle; ignored elsewhere)
   int pair_min_blocks = 0;
+  // Host backends: run the pair forces in blocks of rows that never write the same row at the same time
+  // (kokkos_kernels/pair_blocks.hpp) instead of through per-thread copies of the force arrays. −1: where
+  // those copies would be made (OpenMP with more than one thread) and the list gives at least 4 blocks per
+  // thread and color; 1: wherever the list gives at least 2 blocks per color (also on Serial, for tests);
+  // 0: never. Ignored on GPUs (atomics there).
+  int pair_blocks = -1;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have
@@ -158,6 +165,10 @@ class Simulation {
   const Box& box() const { return box_; }
   const ParticleState& state() const { return s_; }
   const NeighborList& neighbors() const { return list_; }
+  // Rows per block of the current list's pair forces when they run in blocks (SimOptions::pair_blocks),
+  // 0 when they go through the scatter views, −1 before the first force evaluation on this list.
+  int pair_block_rows() const { return pair_blocks_planned_ ? (pair_blocks_.blocks > 0 ? pair_blocks_.block : 0) : -1; }
+  long force_evaluations_in_blocks() const { return block_evaluations_; }  // since construction
   std::size_t bytes_per_particle() const;
   // Phase timings (off unless enabled; see core/step_profile.hpp).
   StepProfile& profile() { return profile_; }
@@ -204,6 +215,7 @@ class Simulation {
   void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
   DeviceScalar flag_scalar(int k) const;  // flags_.ratio[k] as a device scalar (a reduction's result)
   void bind_scatter();  // (re)makes the scatter views when the force arrays changed
+  bool use_pair_blocks();  // whether this step's pair forces run in blocks (plans them for a new list)
 
   SystemSpec spec_;
   SimOptions opt_;
@@ -231,7 +243,10 @@ class Simulation {
   IntView moved_;  // per scene: some particle moved more than rebuild_join × skin/2 since its build
   ScalarView scene_ratio_;  // per scene: the largest overlap ratio past the limit the force kernels saw (else 0)
   double rebuild_join_ = 1;
-  ScatterVec force_scatter_, torque_scatter_;
+  ScatterVec force_scatter_, torque_scatter_;  // made only when the pair forces go through them
+  bool pair_blocks_planned_ = false;  // pair_blocks_ is for the current list (reset by rebuilds and loads)
+  PairBlocks pair_blocks_;
+  long block_evaluations_ = 0;
   const double* scatter_bound_to_ = nullptr;  // s_.force.data() and rows the scatter views were made for
   std::size_t scatter_rows_ = 0;
   StepProfile profile_;

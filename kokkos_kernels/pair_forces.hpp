@@ -1,8 +1,9 @@
 #pragma once
 // Particle–particle contact forces over the half neighbour list (each pair once).
 // Contributions to j go through a ScatterView: plain adds on Serial, per-thread copies on OpenMP,
-// atomics on CUDA. Compile-time variants (LAMMPS-style tags) drop friction/history and rolling work
-// for scenes that do not need them.
+// atomics on CUDA; or, on host threads, plain adds to the force arrays themselves when the rows are run in
+// blocks that never write the same row at the same time (kokkos_kernels/pair_blocks.hpp). Compile-time
+// variants (LAMMPS-style tags) drop friction/history and rolling work for scenes that do not need them.
 #include <Kokkos_ScatterView.hpp>
 
 #include "kokkos_kernels/box.hpp"
@@ -14,6 +15,11 @@ template <bool Friction, bool Rolling>
 struct TagPair {};
 
 using ScatterVec = Kokkos::Experimental::ScatterView<double* [3], VecView::array_layout, DeviceType>;
+// Plain adds into the force arrays (no copies, no atomics): for launches in which no two threads write one row.
+using DirectVec = Kokkos::Experimental::ScatterView<double* [3], VecView::array_layout, DeviceType,
+                                                    Kokkos::Experimental::ScatterSum,
+                                                    Kokkos::Experimental::ScatterNonDuplicated,
+                                                    Kokkos::Experimental::ScatterNonAtomic>;
 
 // The views and parameters of the pair kernel, whatever the precision of its force arithmetic.
 struct PairForceData {
@@ -26,6 +32,7 @@ struct PairForceData {
   HistoryView hist;
   View<PairCoeffs**> coeffs;
   ScatterVec force, torque;
+  DirectVec force_direct, torque_direct;  // the kernel's Direct variant adds through these instead
   Box box;
   double dt = 0;
   // Overlaps past `limit` (of the smaller diameter) also raise their scene's entry of scene_ratio (a
@@ -39,7 +46,8 @@ struct PairForceData {
 // separation, the distance and the overlap δ = R_i + R_j − |d| stay FP64 (δ is a small difference of
 // large numbers); the force law, the history update and the per-particle sums run in FP32, and the sums
 // are added to the FP64 force and torque arrays. The history is kept in FP64 between steps.
-template <class Real>
+// Direct = true: the forces go through force_direct and torque_direct (a launch by pair_blocks.hpp).
+template <class Real, bool Direct = false>
 struct PairForceKernelT : PairForceData {
   using value_type = double;  // the reduced largest overlap ratio
   using V = Vec3T<Real>;
@@ -47,8 +55,8 @@ struct PairForceKernelT : PairForceData {
   // Reduces the largest overlap relative to the smaller diameter (stability monitor).
   template <bool Friction, bool Rolling>
   KOKKOS_INLINE_FUNCTION void operator()(TagPair<Friction, Rolling>, const int i, double& max_ratio) const {
-    auto fa = force.access();
-    auto ta = torque.access();
+    auto fa = access(force, force_direct);
+    auto ta = access(torque, torque_direct);
     const Vec3 xi = load(x, i);
     const V vi = convert<Real>(load(v, i));
     const V wi = convert<Real>(load(w, i));
@@ -110,6 +118,14 @@ struct PairForceKernelT : PairForceData {
     }
     add_to(fa, i, convert<double>(fi));
     add_to(ta, i, convert<double>(ti));
+  }
+
+  template <class S, class D>
+  KOKKOS_INLINE_FUNCTION static auto access(const S& scatter, const D& direct) {
+    if constexpr (Direct)
+      return direct.access();
+    else
+      return scatter.access();
   }
 };
 

@@ -12,6 +12,7 @@ add_executable(sievelab_dem_tests
   dem/test_rolling.cpp
   dem/test_energy.cpp
   dem/test_neighbor_list.cpp
+  dem/test_pair_blocks.cpp
   dem/test_vibrating_wall.cpp
   dem/test_settled_bed.cpp
   dem/test_input_validation.cpp
@@ -27,6 +28,12 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
 # mixed precision is offered only where every physics bound still holds.
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_mixed
                      TEST_PREFIX mixed. PROPERTIES LABELS "dem;mixed" ENVIRONMENT SIEVELAB_TEST_PRECISION=mixed)
+# The many-particle tests once more with the pair forces in blocks of rows (SimOptions::pair_blocks = 1), the
+# path OpenMP takes by default; not the bit-for-bit batch test (a scene's blocks fall differently in a batch).
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_blocks
+                     TEST_PREFIX blocks.
+                     TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
+                     PROPERTIES LABELS "dem;blocks" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=1)
 
 configure_file(common/source_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tests/common/source_paths.hpp @ONLY)
 set(SIEVELAB_TEST_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -24,6 +24,7 @@ done
 # memory baselines for sievelab (same method as run_liggghts.sh: RSS(N) − RSS(256))
 run sievelab_serial_256 "$SER" 256 100
 OMP_NUM_THREADS=2 run sievelab_openmp2_256 "$OMP" 256 100
+export BENCH_ARGS="$S10 $S40"
 /usr/bin/python3 - "$tmp" <<'PY'
 import json, os, sys, platform, subprocess, datetime
 d = sys.argv[1]

@@ -19,6 +19,11 @@ inline SimOptions test_options() {
   const char* p = std::getenv("SIEVELAB_TEST_PRECISION");
   if (p && std::strcmp(p, "mixed") == 0) o.precision = Precision::Mixed;
   else if (p && std::strcmp(p, "double") != 0) throw std::runtime_error("SIEVELAB_TEST_PRECISION must be double or mixed");
+  // SIEVELAB_TEST_PAIR_BLOCKS=1: the pair forces in blocks of rows wherever the list allows it, also on Serial
+  // (SimOptions::pair_blocks; tests/CMakeLists.txt runs the many-particle tests so a second time)
+  const char* b = std::getenv("SIEVELAB_TEST_PAIR_BLOCKS");
+  if (b && std::strcmp(b, "1") == 0) o.pair_blocks = 1;
+  else if (b && std::strcmp(b, "0") != 0) throw std::runtime_error("SIEVELAB_TEST_PAIR_BLOCKS must be 0 or 1");
   return o;
 }
 

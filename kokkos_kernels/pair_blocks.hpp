@@ -1,0 +1,81 @@
+#pragma once
+// Pair forces on host threads without per-thread copies of the force arrays.
+//
+// The half list holds each pair under its lower row (j > i, neighbor_list.hpp), and the rows are sorted by
+// cell, so j − i stays below about two layers of cells (the cell index runs x fastest, then y, then z; pairs
+// across a periodic x or y face are within one layer). Cut the rows into blocks of B > max(j − i)
+// consecutive rows: a block's rows and their partners then lie in the block itself and the next one. The
+// even blocks run in parallel, then the odd ones; no two threads ever write the same row, so the kernel adds
+// straight into the force arrays (PairForceKernelT<Real, true>).
+//
+// Against the duplicated ScatterView of OpenMP this saves, every step, the reset and the reduction of one
+// copy of the force and torque arrays per thread (O(threads · N) memory traffic, and the copies' memory;
+// 23 % of a 2-thread step of scene "settle" at N = 40 000, perf, 2026-12-20), and every row's sum is taken in
+// an order that does not depend on the number of threads. A list with a long pair (a periodic z axis, a
+// scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then.
+#include <Kokkos_Core.hpp>
+
+#include "kokkos_kernels/types.hpp"
+
+namespace sievelab {
+
+// The largest j − i over the half list (0 when it holds no pair).
+inline int max_pair_span(const View<int**>& neigh, const IntView& nnum, int np) {
+  int span = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::pair_span", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i, int& m) {
+        const int count = nnum(i);
+        for (int s = 0; s < count; ++s) {
+          const int d = neigh(i, s) - i;
+          if (d > m) m = d;
+        }
+      },
+      Kokkos::Max<int>(span));
+  return span > 0 ? span : 0;  // (the reduction's identity when np = 0)
+}
+
+// How the rows are cut: `block` rows per block, `blocks` blocks in all (0: the list does not allow it).
+struct PairBlocks {
+  int block = 0;
+  int blocks = 0;
+  int blocks_of_color(int color) const { return (blocks - color + 1) / 2; }
+};
+
+// Blocks of span + 1 rows, kept only if each color has at least `min_per_color` blocks (enough to keep the
+// threads busy under a dynamic schedule).
+inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color) {
+  PairBlocks p;
+  p.block = span + 1;
+  p.blocks = np > 0 ? (np + p.block - 1) / p.block : 0;
+  if (p.blocks_of_color(1) < min_per_color) p.blocks = 0;
+  return p;
+}
+
+// Runs the rows of the blocks of one color: block 2 b + color for b in [0, blocks_of_color).
+template <class Kernel>
+struct BlockRowsOfColor {
+  using value_type = double;
+  Kernel k;
+  int block, color, np;
+  template <class Tag>
+  KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int b, double& m) const {
+    const int begin = (2 * b + color) * block;
+    const int end = begin + block < np ? begin + block : np;
+    for (int i = begin; i < end; ++i) k(tag, i, m);
+  }
+};
+
+// The two launches (even blocks, then odd blocks) of `kernel` with tag T; returns the largest reduced value.
+template <class T, class Kernel>
+double run_pair_blocks(const char* name, const Kernel& kernel, const PairBlocks& p, int np) {
+  double m[2] = {0.0, 0.0};
+  for (int color = 0; color < 2; ++color)
+    Kokkos::parallel_reduce(
+        name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Dynamic>>(0, p.blocks_of_color(color)),
+        BlockRowsOfColor<Kernel>{kernel, p.block, color, np}, Kokkos::Max<double>(m[color]));
+  const double r = m[0] > m[1] ? m[0] : m[1];
+  return r > 0.0 ? r : 0.0;  // (an empty color reduces to the lowest double)
+}
+
+}  // namespace sievelab

@@ -1,0 +1,138 @@
+// Pair forces in blocks of rows (kokkos_kernels/pair_blocks.hpp, SimOptions::pair_blocks), the OpenMP path
+// without per-thread force copies:
+//  - its safety condition, checked by brute force on a real list and on the lists of later rebuilds: no two
+//    blocks of one color write a common row (the rows of a block's pairs, both partners), so threads running
+//    one color never write the same row;
+//  - the forces and torques (friction and rolling on) equal those of the scatter-view path within round-off
+//    (the same terms, summed in another order), after one evaluation and after 200 steps (on Serial this is
+//    what shows that every row is run exactly once: a left-out block differs by whole contact forces).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "tests/dem/helpers.hpp"
+
+using namespace sievelab;
+using namespace sievelab::test;
+
+namespace {
+
+// 3000 random spheres of radii 0.25-1 mm (1:4) in a box periodic in x and y, overlapping where they fall.
+SystemSpec random_bed() {
+  Props p;
+  const double rmax = 1e-3, rmin = rmax / 4, side = 0.03;
+  SystemSpec s;
+  s.set_box({0, 0, 0}, {side, side, side}, {true, true, false});
+  s.materials.add({"m", p.density, p.E, p.poisson});
+  s.materials.set_default({DampingLaw::Tsuji, 0.3, 0.3, 0.05});
+  s.gravity = {0, 0, -9.81};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(0, side), rad(rmin, rmax), vel(-0.2, 0.2);
+  for (int i = 0; i < 3000; ++i) {
+    ParticleSpec q;
+    q.radius = rad(rng);
+    q.x = {pos(rng), pos(rng), pos(rng)};
+    q.v = {vel(rng), vel(rng), vel(rng)};
+    q.w = {vel(rng) * 100, vel(rng) * 100, vel(rng) * 100};
+    s.add_particle(q);
+  }
+  return s;
+}
+
+SimOptions options(int pair_blocks) {
+  SimOptions o = test_options();
+  o.pair_blocks = pair_blocks;
+  o.max_overlap_ratio = 1e9;  // random placement overlaps
+  o.dt = 1e-7;
+  return o;
+}
+
+double largest(const std::vector<std::array<double, 3>>& f) {
+  double m = 0;
+  for (const auto& r : f)
+    for (double c : r) m = std::max(m, std::fabs(c));
+  return m;
+}
+
+// Largest |a - b| over rows and components, relative to the largest |a|.
+double relative_difference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
+  return d / largest(a);
+}
+
+// Counts the rows that two blocks of one color write (their own rows and their pairs' partners), by brute force
+// over the current list and the current plan.
+void expect_disjoint_blocks(const Simulation& sim) {
+  const int block = sim.pair_block_rows();
+  ASSERT_GT(block, 0) << "the list should allow blocks";
+  const int n = sim.size(), blocks = (n + block - 1) / block;
+  ASSERT_GE(blocks, 4) << "at least two blocks of each color, or the check below is empty";
+  auto neigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().neigh);
+  auto nnum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().nnum);
+  // owner[color][row]: the block of that color that writes the row (-1: none yet)
+  std::vector<std::vector<int>> owner(2, std::vector<int>(n, -1));
+  long pairs = 0, conflicts = 0;
+  for (int i = 0; i < n; ++i) {
+    const int b = i / block, color = b % 2;
+    auto claim = [&](int row) {
+      int& o = owner[color][row];
+      if (o >= 0 && o != b) ++conflicts;
+      o = b;
+    };
+    claim(i);
+    for (int s = 0; s < nnum(i); ++s) {
+      claim(neigh(i, s));
+      ++pairs;
+    }
+  }
+  EXPECT_GT(pairs, n / 2);  // a real list, not an empty one
+  EXPECT_EQ(conflicts, 0);
+}
+
+}  // namespace
+
+TEST(PairBlocks, BlocksOfOneColorWriteDisjointRows) {
+  Simulation sim(random_bed(), options(1));
+  sim.evaluate_forces();
+  expect_disjoint_blocks(sim);
+  // and for the lists of later rebuilds (each plans its own blocks)
+  sim.step(200);
+  EXPECT_GT(sim.rebuilds(), 1);
+  expect_disjoint_blocks(sim);
+}
+
+TEST(PairBlocks, ForcesEqualTheScatterPathWithinRoundOff) {
+  const SystemSpec bed = random_bed();
+  Simulation a(bed, options(0)), b(bed, options(1));
+  a.evaluate_forces();
+  b.evaluate_forces();
+  EXPECT_EQ(a.pair_block_rows(), 0);
+  ASSERT_GT(b.pair_block_rows(), 0);
+  HostSnapshot ha = a.snapshot(), hb = b.snapshot();
+  ASSERT_EQ(ha.size(), hb.size());
+  ASSERT_GT(largest(ha.force), 0.0);
+  // The same terms summed in another order: FP64, a few ulp of the largest force. With FP32 pair arithmetic
+  // (mixed) each row's own sum runs in FP32, and on OpenMP the two runs may order a cell's rows, and so a
+  // row's partners, differently (the cell sort fills a cell in the threads' order): up to ~20 terms of FP32
+  // round-off, 1e-6 (measured: 5e-8 on OpenMP-2, 2026-12-20). A row left out or counted twice would differ by
+  // a whole contact force, 1e-3 or more of the largest in this randomly overlapping bed.
+  const bool mixed = test_options().precision == Precision::Mixed;
+  const double first = mixed ? 1e-6 : 1e-12;
+  EXPECT_LT(relative_difference(ha.force, hb.force), first);
+  EXPECT_LT(relative_difference(ha.torque, hb.torque), first);
+  // 200 steps (rebuilds included): the trajectories stay within round-off growth of each other. The stiff bed
+  // amplifies round-off; measured 2026-12-20 (largest over Serial and OpenMP-2 runs): FP64 x 2e-14, v 1e-11,
+  // force 1.6e-9 of the largest; mixed x 7e-9, v 8e-7, force 4.5e-6. Bounds 20-60 times those.
+  a.step(200);
+  b.step(200);
+  EXPECT_GT(b.rebuilds(), 1);
+  ha = a.snapshot();
+  hb = b.snapshot();
+  EXPECT_LT(relative_difference(ha.x, hb.x), mixed ? 1e-7 : 1e-12);
+  EXPECT_LT(relative_difference(ha.v, hb.v), mixed ? 1e-5 : 1e-9);
+  EXPECT_LT(relative_difference(ha.force, hb.force), mixed ? 1e-4 : 1e-7);
+}
