@@ -4,7 +4,8 @@
 // started from the previous step's normal after a small motion) and of the table at lambda in
 // {0.005, 0.01, 0.02, 0.05, 0.1} (thesis lookup and linearised lookup); errors of the table against the exact
 // solver (depth, normal, contact point, h_max, n1).
-// Usage: superellipse_speed_accuracy OUT_PREFIX [pairs]   (writes OUT_PREFIX.json and OUT_PREFIX.csv)
+// Usage: superellipse_speed_accuracy OUT_PREFIX [pairs [ETA:ALPHA,...]]   (writes OUT_PREFIX.json and .csv; the
+// optional list restricts the run to those shapes, for profiling one of them)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,6 +43,12 @@ int main(int argc, char** argv) {
   }
   const std::string prefix = argv[1];
   const int npairs = argc > 2 ? std::atoi(argv[2]) : 4000;
+  const std::string only = argc > 3 ? "," + std::string(argv[3]) + "," : "";
+  auto selected = [&only](double eta, double alpha) {
+    std::ostringstream key;
+    key << "," << eta << ":" << alpha << ",";
+    return only.empty() || only.find(key.str()) != std::string::npos;
+  };
   const double lambdas[] = {0.005, 0.01, 0.02, 0.05, 0.1};
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream csv;
@@ -51,6 +58,7 @@ int main(int argc, char** argv) {
   double sink = 0.0;
   for (double eta : {1.5, 2.0, 3.0, 5.0, 8.0}) {
     for (double alpha : {1.0, 2.0, 3.0, 4.0, 5.0}) {
+      if (!selected(eta, alpha)) continue;
       const se::Shape s = se::make_shape(eta, alpha);
       const se::ShapePair shapes{s, s};
       const double D = 2.0 * se::circumscribed_radius(s);
