@@ -21,7 +21,16 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) { return format_number(v, 6); }
 
-// Launches `kernel` over [0, np) with the tag chosen from three run-time flags (LAMMPS-style dispatch).
+// Calls run(Tag<a, b>{}) for the run-time flags a and b (LAMMPS-style dispatch to a compile-time variant).
+template <template <bool, bool> class Tag, class Run>
+void with_tag_2(bool a, bool b, const Run& run) {
+  if (a && b) run(Tag<true, true>{});
+  else if (a) run(Tag<true, false>{});
+  else if (b) run(Tag<false, true>{});
+  else run(Tag<false, false>{});
+}
+
+// Launches `kernel` over [0, np) with the tag chosen from two run-time flags (LAMMPS-style dispatch).
 // The largest overlap ratio goes into `out`, a scalar in device memory, so that the launch does not wait
 // for the kernel (the step reads it back with its one host synchronisation).
 // On CUDA, min_blocks > 0 launches with Kokkos::LaunchBounds<256, min_blocks> (SimOptions::pair_min_blocks:
@@ -47,10 +56,7 @@ void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, con
 #endif
     reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic>(0, np), k, out);
   };
-  if (a && b) run(Tag<true, true>{});
-  else if (a) run(Tag<true, false>{});
-  else if (b) run(Tag<false, true>{});
-  else run(Tag<false, false>{});
+  with_tag_2<Tag>(a, b, run);
 }
 
 template <class Kernel>
@@ -535,11 +541,9 @@ void pair_forces_in_blocks(const char* name, const PairForceData& pk, const Pair
                            bool friction, bool rolling, const DeviceScalar& out) {
   if constexpr (kHostBackend) {
     const PairForceKernelT<Real, true> k{pk};
-    auto run = [&](auto tag) { Kokkos::deep_copy(out, run_pair_blocks<decltype(tag)>(name, k, blocks, np)); };
-    if (friction && rolling) run(TagPair<true, true>{});
-    else if (friction) run(TagPair<true, false>{});
-    else if (rolling) run(TagPair<false, true>{});
-    else run(TagPair<false, false>{});
+    with_tag_2<TagPair>(friction, rolling, [&](auto tag) {
+      Kokkos::deep_copy(out, run_pair_blocks<decltype(tag)>(name, k, blocks, np));
+    });
   } else {
     (void)name, (void)pk, (void)blocks, (void)np, (void)friction, (void)rolling, (void)out;
   }
@@ -595,13 +599,14 @@ void Simulation::compute_forces(double history_dt) {
   pk.scene = s_.scene_id;
   pk.scene_ratio = scene_ratio_;
   pk.limit = opt_.max_overlap_ratio;
-  if (blocks) ++block_evaluations_;
-  if (blocks && opt_.precision == Precision::Mixed) {
-    pair_forces_in_blocks<float>("sievelab::pair_forces_mixed_blocks", pk, pair_blocks_, np_, friction_, rolling_,
-                                 flag_scalar(0));
-  } else if (blocks) {
-    pair_forces_in_blocks<double>("sievelab::pair_forces_blocks", pk, pair_blocks_, np_, friction_, rolling_,
-                                  flag_scalar(0));
+  if (blocks) {
+    ++block_evaluations_;
+    if (opt_.precision == Precision::Mixed)
+      pair_forces_in_blocks<float>("sievelab::pair_forces_mixed_blocks", pk, pair_blocks_, np_, friction_, rolling_,
+                                   flag_scalar(0));
+    else
+      pair_forces_in_blocks<double>("sievelab::pair_forces_blocks", pk, pair_blocks_, np_, friction_, rolling_,
+                                    flag_scalar(0));
   } else {
     if (opt_.precision == Precision::Mixed)
       reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk},
