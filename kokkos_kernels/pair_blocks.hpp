@@ -10,8 +10,9 @@
 //
 // Against the duplicated ScatterView of OpenMP this saves, every step, the reset and the reduction of one
 // copy of the force and torque arrays per thread (O(threads · N) memory traffic, and the copies' memory;
-// 23 % of a 2-thread step of scene "settle" at N = 40 000, perf, 2026-12-20), and every row's sum is taken in
-// an order that does not depend on the number of threads. A list with a long pair (a periodic z axis, a
+// 23 % of a 2-thread step of scene "settle" at N = 40 000, perf, 2026-12-20), and for given rows and list
+// every row's sum is taken in an order that does not depend on the threads (OpenMP runs still differ by
+// round-off: the cell sort fills a cell in the threads' order, so the rows themselves vary). A list with a long pair (a periodic z axis, a
 // scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then.
 #include <Kokkos_Core.hpp>
 
