@@ -512,7 +512,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   if (!keep_spares_) fresh.release();
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
-  pair_blocks_planned_ = false;
+  pair_blocks_planned_ = wall_rows_valid_ = false;
   profile_.mark(StepProfile::RebuildHistory);
 }
 
@@ -619,7 +619,9 @@ void Simulation::compute_forces(double history_dt) {
   }
   profile_.mark(StepProfile::PairForces);
   if (nwalls_ > 0) {
+    update_wall_rows();
     WallForceKernel wk;
+    wk.rows = wall_rows_;
     wk.x = s_.x;
     wk.v = s_.v;
     wk.w = s_.w;
@@ -640,11 +642,36 @@ void Simulation::compute_forces(double history_dt) {
     wk.scene_ratio = scene_ratio_;
     wk.limit = opt_.max_overlap_ratio;
     if (moving_) compute_wall_motion(walls_, motion_, nwalls_, time_);
-    reduce_max_walls(wk, np_, friction_, rolling_, moving_, flag_scalar(1));
+    reduce_max_walls(wk, nwall_rows_, friction_, rolling_, moving_, flag_scalar(1));
     profile_.mark(StepProfile::WallForces);
   }
   forces_step_ = steps_;
   forces_unchecked_ = true;
+}
+
+void Simulation::update_wall_rows() {
+  if (wall_rows_valid_) return;
+  if (opt_.walls_visit_every_row) {
+    if (wall_rows_.extent(0) < static_cast<std::size_t>(np_))
+      wall_rows_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np_);
+    const IntView rows = wall_rows_;
+    Kokkos::parallel_for("sievelab::all_wall_rows", Kokkos::RangePolicy<ExecSpace>(0, np_),
+                         KOKKOS_LAMBDA(int i) { rows(i) = i; });
+    nwall_rows_ = np_;
+  } else {
+    // A row's displacement since its build stays within skin/2 until its scene is rebuilt (the step's
+    // rebuild check); the factor covers the round-off of that comparison.
+    const double margin = 0.5 * skin_ * (1.0 + 1e-9) + 1e-15;
+    nwall_rows_ = find_wall_rows(s_.x_build, s_.radius, s_.scene_id, s_.class_id, walls_, scene_walls_, s_.wall_hist,
+                                 margin, np_, wall_rows_);
+  }
+  wall_rows_valid_ = true;
+}
+
+std::vector<int> Simulation::wall_row_indices() const {
+  if (!wall_rows_valid_) return {};
+  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), wall_rows_);
+  return std::vector<int>(h.data(), h.data() + nwall_rows_);
 }
 
 void Simulation::bind_scatter() {
@@ -983,7 +1010,9 @@ void Simulation::set_velocity(int tag, std::array<double, 3> vel) {
 std::size_t Simulation::bytes_per_particle() const {
   // state (6 vectors, 4 scalars, 4 ints), wall history, neighbour list and pair history
   const std::size_t state = 6 * 3 * sizeof(double) + 5 * sizeof(double) + 4 * sizeof(int);
-  const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double);
+  // (and the wall kernel's row list, allocated for every row)
+  const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double) +
+                            (nwalls_ > 0 ? sizeof(int) : 0);
   const std::size_t list = static_cast<std::size_t>(list_.capacity) * (sizeof(int) + 3 * sizeof(double)) + sizeof(int);
   // (the per-thread force copies of OpenMP, unless the pair forces of the current list run in blocks)
   const bool duplicated = kScatterDuplicated && !(pair_blocks_planned_ && pair_blocks_.blocks > 0);

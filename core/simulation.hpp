@@ -55,6 +55,9 @@ struct SimOptions {
   // thread and color; 1: wherever the list gives at least 2 blocks per color (also on Serial, for tests);
   // 0: never. Ignored on GPUs (atomics there).
   int pair_blocks = -1;
+  // The wall kernel visits only the rows that may touch a wall before their next rebuild (find_wall_rows,
+  // walls.hpp); true: every row, as it did before (for tests and benchmarks; the forces are the same).
+  bool walls_visit_every_row = false;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have
@@ -169,6 +172,9 @@ class Simulation {
   // 0 when they go through the scatter views, −1 before the first force evaluation on this list.
   int pair_block_rows() const { return pair_blocks_planned_ ? (pair_blocks_.blocks > 0 ? pair_blocks_.block : 0) : -1; }
   long force_evaluations_in_blocks() const { return block_evaluations_; }  // since construction
+  // Rows the wall kernel visits for the current lists (−1 before the first force evaluation on them).
+  int wall_rows() const { return wall_rows_valid_ ? nwall_rows_ : -1; }
+  std::vector<int> wall_row_indices() const;  // those rows (tests check them against the contacts)
   std::size_t bytes_per_particle() const;
   // Phase timings (off unless enabled; see core/step_profile.hpp).
   StepProfile& profile() { return profile_; }
@@ -206,6 +212,7 @@ class Simulation {
   void set_particle_rows(const std::vector<ParticleSpec>& particles, int first_row, int first_tag);
   std::vector<int> rows_by_tag() const;
   void compute_forces(double history_dt);
+  void update_wall_rows();  // wall_rows_ for the current build positions, if not valid
   // The failing scenes' errors: each scene whose contacts exceeded the overlap limit in the last force
   // evaluation (the kernels' per-scene ratio), or that holds a non-finite state.
   std::vector<RetiredScene> overlap_failures(long step) const;
@@ -247,6 +254,9 @@ class Simulation {
   bool pair_blocks_planned_ = false;  // pair_blocks_ is for the current list (reset by rebuilds and loads)
   PairBlocks pair_blocks_;
   long block_evaluations_ = 0;
+  IntView wall_rows_;  // the rows that may touch a wall (find_wall_rows), the first nwall_rows_ entries
+  int nwall_rows_ = 0;
+  bool wall_rows_valid_ = false;  // for the current lists (reset with pair_blocks_planned_)
   const double* scatter_bound_to_ = nullptr;  // s_.force.data() and rows the scatter views were made for
   std::size_t scatter_rows_ = 0;
   StepProfile profile_;

@@ -153,7 +153,7 @@ void Simulation::load_state(const ArchiveReader& r) {
       retired_.push_back({static_cast<int>(retired[2 * k]), retired[2 * k + 1], 0.0,
                           r.string("sim.retired." + std::to_string(k))});
   }
-  pair_blocks_planned_ = false;  // (the scatter views are bound to the force arrays when next used)
+  pair_blocks_planned_ = wall_rows_valid_ = false;  // (the scatter views are bound to the force arrays when next used)
   scene_row0_.clear();  // rows as saved; the next rebuild is a full one
   update_scenes();
 }

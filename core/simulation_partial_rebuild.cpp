@@ -178,7 +178,7 @@ bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;
   ++partial_rebuilds_;
-  pair_blocks_planned_ = false;
+  pair_blocks_planned_ = wall_rows_valid_ = false;
   profile_.mark(StepProfile::RebuildHistory);
   return true;
 }

@@ -62,6 +62,32 @@ struct Wall {
     return one + (amplitude2 * omega * Kokkos::Experimental::cos(phase(t) + phase2)) * dir2;
   }
 
+  // The farthest this wall's vibration takes it from rest (m).
+  KOKKOS_INLINE_FUNCTION double max_offset() const {
+    return Kokkos::Experimental::fabs(amplitude) + Kokkos::Experimental::fabs(amplitude2);
+  }
+  // Whether a sphere of radius r at c may touch this wall once it has moved by up to `margin` and the wall
+  // by up to max_offset() from rest. Conservative, from distances at rest (each changes by no more than the
+  // displacements): plane and rectangle by their exact distance; a cylinder by its radial distance within its
+  // axial extent grown by the same reach; a deck by the slab of its plate (its apertures are ignored).
+  KOKKOS_INLINE_FUNCTION bool may_touch(Vec3 c, double r, double margin) const {
+    const double slack = margin + max_offset();
+    const double reach = r + slack;
+    const Vec3 q = c - p;
+    if (type == static_cast<int>(WallType::Deck)) {
+      double a, s, h;
+      deck.to_local(q.x, q.y, q.z, a, s, h);
+      return h < reach && h > -deck.thickness - reach;
+    }
+    if (type == static_cast<int>(WallType::CylinderInside)) {
+      const double axial = dot(q, n);
+      if (axial < axial_min - slack || axial > axial_max + slack) return false;
+      return reach + norm(q - axial * n) - radius > 0.0;
+    }
+    Vec3 normal{0, 0, 0};
+    return overlap_displaced(c, reach, Vec3{0, 0, 0}, normal) > 0.0;
+  }
+
   // Overlaps δ[k] (> 0 in contact) and unit normals n[k] (from the wall towards the centre c) of the
   // nslots() contact slots; a slot not in contact gets δ <= 0.
   KOKKOS_INLINE_FUNCTION void contacts(Vec3 c, double r, double t, double* delta, Vec3* normal) const {
@@ -184,9 +210,47 @@ struct SceneWalls {
   View<int*> walls;
 };
 
-// Particle–wall forces, one thread per particle, each looping over the (few) walls of its scene.
+// The rows that may touch a wall before their scene's next neighbour rebuild (Wall::may_touch from their
+// build positions, with the rebuild threshold skin/2 as the margin), in row order: the wall kernel visits
+// only these. Every other row is certainly out of contact with every wall until then, so its wall history
+// is cleared here, as the wall kernel would have cleared it on its next visit: the forces are the same, bit
+// for bit, as a kernel over every row (tests/dem/test_wall_rows.cpp). Returns how many rows `rows` holds
+// (allocated to np rows where it is shorter).
+inline int find_wall_rows(const VecView& x_build, const ScalarView& radius, const IntView& scene,
+                          const IntView& class_id, const View<Wall*>& walls, const SceneWalls& scene_walls,
+                          const HistoryView& hist, double margin, int np, IntView& rows) {
+  if (rows.extent(0) < static_cast<std::size_t>(np)) rows = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np);
+  const IntView out = rows;
+  const int slots = static_cast<int>(hist.extent(1));
+  int n = 0;
+  Kokkos::parallel_scan(
+      "sievelab::wall_rows", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(const int i, int& offset, const bool final) {
+        const Vec3 c = load(x_build, i);
+        const int si = scene(i), ci = class_id(i);
+        bool near = false;
+        for (int e = scene_walls.start(si); e < scene_walls.start(si + 1) && !near; ++e) {
+          const Wall& wall = walls(scene_walls.walls(e));
+          near = wall.acts_on(si, ci) && wall.may_touch(c, radius(i), margin);
+        }
+        if (near) {
+          if (final) out(offset) = i;
+          ++offset;
+        } else if (final) {
+          for (int k = 0; k < slots; ++k)
+            if (hist(i, k, 0) != 0.0 || hist(i, k, 1) != 0.0 || hist(i, k, 2) != 0.0)
+              hist(i, k, 0) = hist(i, k, 1) = hist(i, k, 2) = 0.0;
+        }
+      },
+      n);
+  return n;
+}
+
+// Particle–wall forces, one thread per row of `rows` (find_wall_rows), each looping over the (few) walls of
+// its scene.
 struct WallForceKernel {
   using value_type = double;  // the reduced largest overlap ratio
+  IntView rows;  // the rows visited: those that may touch a wall
   VecView x, v, w, force, torque;
   ScalarView w_inv_norm;
   ScalarView radius, mass;
@@ -201,8 +265,9 @@ struct WallForceKernel {
   double limit = 1e300;
 
   template <bool Friction, bool Rolling, bool Moving>
-  KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int i,
+  KOKKOS_INLINE_FUNCTION void operator()(TagWall<Friction, Rolling, Moving>, const int k_row,
                                          double& max_ratio) const {
+    const int i = rows(k_row);
     const Vec3 xi = load(x, i);
     const double ri = radius(i);
     Vec3 f{0, 0, 0}, t{0, 0, 0};

@@ -19,6 +19,7 @@ add_executable(sievelab_dem_tests
   dem/test_checkpoint.cpp
   dem/test_deck.cpp
   dem/test_batched_scenes.cpp
+  dem/test_wall_rows.cpp
 )
 target_include_directories(sievelab_dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sievelab_dem_tests PRIVATE sievelab_core GTest::gtest sievelab_warnings)

@@ -19,28 +19,32 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
                          "  mixed: FP32 pair-force arithmetic (SimOptions::precision = Mixed); default FP64\n"
                          "  minblocks=2|4: CUDA launch bounds on the pair kernel (SimOptions::pair_min_blocks)\n"
                          "  pairblocks=-1|0|1: host pair forces in blocks of rows or through per-thread copies\n"
-                         "    (SimOptions::pair_blocks; -1, the default: the backend's choice)\n");
+                         "    (SimOptions::pair_blocks; -1, the default: the backend's choice)\n"
+                         "  walls=all: the wall kernel visits every row, not only those near a wall\n"
+                         "    (SimOptions::walls_visit_every_row; the same forces)\n");
     return 2;
   }
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1;
+  bool walls_all = false;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
     else if (arg == "mixed") mixed = true;
     else if (arg == "minblocks=2" || arg == "minblocks=4") min_blocks = arg.back() - '0';
     else if (arg == "pairblocks=-1" || arg == "pairblocks=0" || arg == "pairblocks=1") pair_blocks = std::stoi(arg.substr(11));
+    else if (arg == "walls=all") walls_all = true;
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all)\n", argv[a]);
       return 2;
     }
   }
@@ -48,6 +52,7 @@ int main(int argc, char** argv) {
   opt.precision = mixed ? sievelab::Precision::Mixed : sievelab::Precision::Double;
   opt.pair_min_blocks = min_blocks;
   opt.pair_blocks = pair_blocks;
+  opt.walls_visit_every_row = walls_all;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -97,6 +102,8 @@ int main(int argc, char** argv) {
   j["neighbor_capacity"] = sim.neighbors().capacity;
   j["pair_block_rows_last"] = sim.pair_block_rows();  // 0: the last list's pair forces went through scatter views
   j["force_evaluations_in_blocks"] = sim.force_evaluations_in_blocks();
+  j["walls_visit_every_row"] = walls_all;
+  j["wall_rows_last"] = sim.wall_rows();  // rows the wall kernel visited for the last list
   j["bytes_per_particle_arrays"] = sim.bytes_per_particle();
   j["max_rss_mb"] = ru.ru_maxrss / 1024.0;
   j["contacts_per_particle"] = static_cast<double>(total) / n;
