@@ -78,6 +78,11 @@ void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const Dev
   }
 }
 
+// rows(i) = i for i in [0, n) (a free function: CUDA lambdas cannot live in private member functions).
+void list_every_row(const IntView& rows, int n) {
+  Kokkos::parallel_for("sievelab::all_wall_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) { rows(i) = i; });
+}
+
 // Copies rows [0, n) of `t` into rows [first_row, first_row + n) of `d`, zeroing their forces and wall
 // history (a free function: CUDA lambdas cannot live in private member functions).
 void copy_rows(const ParticleState& d, const ParticleState& t, int first_row, int n) {
@@ -654,9 +659,7 @@ void Simulation::update_wall_rows() {
   if (opt_.walls_visit_every_row) {
     if (wall_rows_.extent(0) < static_cast<std::size_t>(np_))
       wall_rows_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np_);
-    const IntView rows = wall_rows_;
-    Kokkos::parallel_for("sievelab::all_wall_rows", Kokkos::RangePolicy<ExecSpace>(0, np_),
-                         KOKKOS_LAMBDA(int i) { rows(i) = i; });
+    list_every_row(wall_rows_, np_);
     nwall_rows_ = np_;
   } else {
     // A row's displacement since its build stays within skin/2 until its scene is rebuilt (the step's
