@@ -44,7 +44,7 @@ struct PairBlocks {
 };
 
 // Blocks of span + 1 rows, kept only if each color has at least `min_per_color` blocks (enough to keep the
-// threads busy under a dynamic schedule).
+// threads busy).
 inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color) {
   PairBlocks p;
   p.block = span + 1;
@@ -68,12 +68,16 @@ struct BlockRowsOfColor {
 };
 
 // The two launches (even blocks, then odd blocks) of `kernel` with tag T; returns the largest reduced value.
+// A static schedule: each thread gets a contiguous run of blocks, about the rows it has in the kick-drift's
+// static split, so the rows it integrates stay in its cache (on this 2-core VM the step is bound by memory
+// traffic; scene settle at 40k, OpenMP-2: 53 against 47–51 M particle-steps/s with a dynamic schedule,
+// 2026-12-20; the settled 10k bed, whose contacts are everywhere, the same).
 template <class T, class Kernel>
 double run_pair_blocks(const char* name, const Kernel& kernel, const PairBlocks& p, int np) {
   double m[2] = {0.0, 0.0};
   for (int color = 0; color < 2; ++color)
     Kokkos::parallel_reduce(
-        name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Dynamic>>(0, p.blocks_of_color(color)),
+        name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Static>>(0, p.blocks_of_color(color)),
         BlockRowsOfColor<Kernel>{kernel, p.block, color, np}, Kokkos::Max<double>(m[color]));
   const double r = m[0] > m[1] ? m[0] : m[1];
   return r > 0.0 ? r : 0.0;  // (an empty color reduces to the lowest double)

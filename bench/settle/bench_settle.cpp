@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -28,14 +28,15 @@ int main(int argc, char** argv) {
                          "  pairblocks=-1|0|1: host pair forces in blocks of rows or through per-thread copies\n"
                          "    (SimOptions::pair_blocks; -1, the default: the backend's choice)\n"
                          "  walls=all: the wall kernel visits every row, not only those near a wall\n"
-                         "    (SimOptions::walls_visit_every_row; the same forces)\n");
+                         "    (SimOptions::walls_visit_every_row; the same forces)\n"
+                         "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1;
-  bool walls_all = false;
+  bool walls_all = false, profile = false;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
@@ -43,8 +44,9 @@ int main(int argc, char** argv) {
     else if (arg == "minblocks=2" || arg == "minblocks=4") min_blocks = arg.back() - '0';
     else if (arg == "pairblocks=-1" || arg == "pairblocks=0" || arg == "pairblocks=1") pair_blocks = std::stoi(arg.substr(11));
     else if (arg == "walls=all") walls_all = true;
+    else if (arg == "profile") profile = true;
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   sievelab::Simulation sim(sievelab::settle_scene(sp), opt);  // the spec moved in: no second copy of the particles
+  if (profile) sim.profile().enable();
   Kokkos::fence();
   const auto t1 = clock::now();
   const long first = steps - steps / 4;
@@ -105,6 +108,7 @@ int main(int argc, char** argv) {
   j["walls_visit_every_row"] = walls_all;
   j["wall_rows_last"] = sim.wall_rows();  // rows the wall kernel visited for the last list
   j["bytes_per_particle_arrays"] = sim.bytes_per_particle();
+  if (profile) j["profile_s"] = sim.profile().to_json();
   j["max_rss_mb"] = ru.ru_maxrss / 1024.0;
   j["contacts_per_particle"] = static_cast<double>(total) / n;
   j["final_max_z_mm"] = sievelab::bed_top(sim.snapshot()) * 1e3;
