@@ -656,9 +656,9 @@ void Simulation::compute_forces(double history_dt) {
 
 void Simulation::update_wall_rows() {
   if (wall_rows_valid_) return;
+  if (wall_rows_.extent(0) < static_cast<std::size_t>(np_))
+    wall_rows_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np_);
   if (opt_.walls_visit_every_row) {
-    if (wall_rows_.extent(0) < static_cast<std::size_t>(np_))
-      wall_rows_ = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np_);
     list_every_row(wall_rows_, np_);
     nwall_rows_ = np_;
   } else {

@@ -18,10 +18,6 @@ struct PackedHistory {
   View<double* [3]> xi;
 };
 
-KOKKOS_INLINE_FUNCTION bool history_live(const HistoryView& h, int i, int s) {
-  return h(i, s, 0) != 0.0 || h(i, s, 1) != 0.0 || h(i, s, 2) != 0.0;
-}
-
 // Packs the slots of rows 0 .. np−1 of `list` whose ξ is not zero.
 inline PackedHistory pack_history(const NeighborList& list, int np) {
   PackedHistory p;

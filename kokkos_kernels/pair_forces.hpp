@@ -73,8 +73,7 @@ struct PairForceKernelT : PairForceData {
       const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
         // contact ended (or never began): forget its history; write only when there is something to forget
-        if (Friction && (hist(i, s, 0) != 0.0 || hist(i, s, 1) != 0.0 || hist(i, s, 2) != 0.0))
-          hist(i, s, 0) = hist(i, s, 1) = hist(i, s, 2) = 0.0;
+        if (Friction) forget_history(hist, i, s);
         continue;
       }
       const double dist = Kokkos::Experimental::sqrt(dist2);

@@ -91,5 +91,15 @@ KOKKOS_INLINE_FUNCTION void store(const H& h, int i, int s, Vec3 a) {
   h(i, s, 1) = a.y;
   h(i, s, 2) = a.z;
 }
+// Whether history slot (i, s) holds a tangential displacement, and its clearing when a contact ends (written
+// only when there is something to forget: most slots out of contact are zero already).
+template <class H>
+KOKKOS_INLINE_FUNCTION bool history_live(const H& h, int i, int s) {
+  return h(i, s, 0) != 0.0 || h(i, s, 1) != 0.0 || h(i, s, 2) != 0.0;
+}
+template <class H>
+KOKKOS_INLINE_FUNCTION void forget_history(const H& h, int i, int s) {
+  if (history_live(h, i, s)) h(i, s, 0) = h(i, s, 1) = h(i, s, 2) = 0.0;
+}
 
 }  // namespace sievelab

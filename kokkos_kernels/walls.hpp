@@ -214,13 +214,11 @@ struct SceneWalls {
 // build positions, with the rebuild threshold skin/2 as the margin), in row order: the wall kernel visits
 // only these. Every other row is certainly out of contact with every wall until then, so its wall history
 // is cleared here, as the wall kernel would have cleared it on its next visit: the forces are the same, bit
-// for bit, as a kernel over every row (tests/dem/test_wall_rows.cpp). Returns how many rows `rows` holds
-// (allocated to np rows where it is shorter).
+// for bit, as a kernel over every row (tests/dem/test_wall_rows.cpp). Writes them into `out` (np entries at
+// least) and returns how many.
 inline int find_wall_rows(const VecView& x_build, const ScalarView& radius, const IntView& scene,
                           const IntView& class_id, const View<Wall*>& walls, const SceneWalls& scene_walls,
-                          const HistoryView& hist, double margin, int np, IntView& rows) {
-  if (rows.extent(0) < static_cast<std::size_t>(np)) rows = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "wall_rows"), np);
-  const IntView out = rows;
+                          const HistoryView& hist, double margin, int np, const IntView& out) {
   const int slots = static_cast<int>(hist.extent(1));
   int n = 0;
   Kokkos::parallel_scan(
@@ -237,9 +235,7 @@ inline int find_wall_rows(const VecView& x_build, const ScalarView& radius, cons
           if (final) out(offset) = i;
           ++offset;
         } else if (final) {
-          for (int k = 0; k < slots; ++k)
-            if (hist(i, k, 0) != 0.0 || hist(i, k, 1) != 0.0 || hist(i, k, 2) != 0.0)
-              hist(i, k, 0) = hist(i, k, 1) = hist(i, k, 2) = 0.0;
+          for (int k = 0; k < slots; ++k) forget_history(hist, i, k);
         }
       },
       n);
@@ -303,8 +299,7 @@ struct WallForceKernel {
   KOKKOS_INLINE_FUNCTION void slot_contact(int i, int k, const Wall& wall, int hs, double delta, Vec3 n, double ri,
                                            Vec3& f, Vec3& t, bool& touched, double& max_ratio) const {
     if (delta <= 0.0) {
-      if (Friction && (hist(i, hs, 0) != 0.0 || hist(i, hs, 1) != 0.0 || hist(i, hs, 2) != 0.0))
-        hist(i, hs, 0) = hist(i, hs, 1) = hist(i, hs, 2) = 0.0;
+      if (Friction) forget_history(hist, i, hs);
       return;
     }
     if (delta > max_ratio * 2.0 * ri) max_ratio = delta / (2.0 * ri);
