@@ -212,10 +212,8 @@ Simulation::Simulation(SystemSpec&& spec, const SimOptions& options) : spec_(std
   std::vector<ParticleSpec>().swap(spec_.particles);  // the state lives in the Views from here on (freed, not just cleared)
   // the neighbour list only now, after the particle specs are freed: the set-up never holds both (the
   // peak of the memory per particle of a run whose rebuilds allocate nothing)
-  list_.capacity = 8;
-  list_.neigh = View<int**>("neigh", np_, list_.capacity);
-  list_.nnum = IntView("nnum", np_);
-  list_.hist = HistoryView("pair_hist", np_, list_.capacity);
+  list_.make_empty(np_, opt_.compressed_list < 0 ? kDefaultListLayout
+                        : opt_.compressed_list ? ListLayout::Compressed : ListLayout::Padded);
   flags_ = View<StepFlags>("step_flags");
   flags_host_ = Kokkos::create_mirror_view(flags_);
   rebuild_neighbors();
@@ -348,9 +346,7 @@ int Simulation::add_particles(const std::vector<ParticleSpec>& particles) {
   Kokkos::resize(s_.scene_id, np_);
   Kokkos::resize(s_.tag, np_);
   Kokkos::resize(s_.wall_hist, np_, s_.wall_hist.extent(1));
-  Kokkos::resize(list_.neigh, np_, list_.capacity);
-  Kokkos::resize(list_.nnum, np_);
-  Kokkos::resize(list_.hist, np_, list_.capacity);
+  list_.add_empty_rows(np_);
   set_particle_rows(particles, old, first_tag);
   next_tag_ += n;
   int top = nscenes_ - 1;  // scenes only grow here: no reduction over the rows already present
@@ -490,6 +486,7 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
   // On the host (no spares kept) the new list is built in the old list's arrays (where the shape fits), after
   // the old list's live history is packed (kokkos_kernels/contact_history.hpp): a rebuild neither holds two
   // padded lists nor allocates one.
+  const bool compressed = list_.compressed;  // (the layout stays; the spare list may not know it yet)
   const bool reuse = !keep_spares_;
   const bool packed = reuse && friction_;
   PackedHistory old_hist;
@@ -499,19 +496,16 @@ void Simulation::rebuild_scenes(const IntView& drop, int ndrop, const std::vecto
     list_.release();
   }
   fresh.capacity = capacity;
-  for (;;) {
-    fresh.fit(np_);
-    const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, np_, skin_, start, count, fresh);
-    if (need <= fresh.capacity) break;
-    fresh.capacity = need + need / 4 + 1;
-  }
+  fresh.compressed = compressed;
+  build_half_list(HalfListSearch{grid, box_, s_.x_build, s_.radius, s_.scene_id, skin_, start, count, {}, {}}, np_,
+                  fresh);
   profile_.mark(StepProfile::RebuildList);
   if (packed) {
     remap_history(old_hist, perm_c, fresh, np_);
   } else if (friction_) {
     remap_history(list_, perm_c, fresh, np_);
   } else {
-    Kokkos::deep_copy(fresh.hist, 0.0);
+    clear_history(fresh);
   }
   std::swap(list_, fresh);
   if (!keep_spares_) fresh.release();
@@ -529,7 +523,7 @@ void Simulation::evaluate_forces() {
 }
 
 void Simulation::reset_history() {
-  Kokkos::deep_copy(list_.hist, 0.0);
+  clear_history(list_);
   Kokkos::deep_copy(s_.wall_hist, 0.0);
 }
 
@@ -563,7 +557,7 @@ bool Simulation::use_pair_blocks() {
   }
   if (!pair_blocks_planned_) {
     const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
-    pair_blocks_ = plan_pair_blocks(max_pair_span(list_.neigh, list_.nnum, np_), np_, per_color);
+    pair_blocks_ = plan_pair_blocks(max_pair_span(list_, np_), np_, per_color);
     pair_blocks_planned_ = true;
   }
   return pair_blocks_.blocks > 0;
@@ -588,9 +582,7 @@ void Simulation::compute_forces(double history_dt) {
   pk.radius = s_.radius;
   pk.mass = s_.mass;
   pk.material = s_.material;
-  pk.neigh = list_.neigh;
-  pk.nnum = list_.nnum;
-  pk.hist = list_.hist;
+  pk.list = list_;
   pk.coeffs = coeffs_;
   if (blocks) {
     pk.force_direct = DirectVec(s_.force);
@@ -730,16 +722,15 @@ std::vector<RetiredScene> Simulation::overlap_failures(long step) const {
   const auto tag = Kokkos::create_mirror_view_and_copy(H, s_.tag);
   const auto scene = Kokkos::create_mirror_view_and_copy(H, s_.scene_id);
   const auto cls = Kokkos::create_mirror_view_and_copy(H, s_.class_id);
-  const auto neigh = Kokkos::create_mirror_view_and_copy(H, list_.neigh);
-  const auto nnum = Kokkos::create_mirror_view_and_copy(H, list_.nnum);
+  const HostListRows pairs = host_rows(list_, np_);
   struct Worst {
     double pair = 0, wall = 0;
     int i = -1, j = -1, wi = -1, wk = -1;
   };
   std::vector<Worst> worst(static_cast<std::size_t>(nscenes_));
   for (int i = 0; i < np_; ++i)
-    for (int s = 0; s < nnum(i); ++s) {
-      const int j = neigh(i, s);
+    for (int e = pairs.start[i]; e < pairs.start[i + 1]; ++e) {
+      const int j = pairs.partner[e];
       Vec3 d = box_.min_image_any({x(i, 0) - x(j, 0), x(i, 1) - x(j, 1), x(i, 2) - x(j, 2)});
       const double ratio = (radius(i) + radius(j) - norm(d)) / (2.0 * std::min(radius(i), radius(j)));
       Worst& w = worst[scene(i)];
@@ -919,8 +910,7 @@ double Simulation::elastic_energy() const {
   auto mat = s_.material;
   auto scene = s_.scene_id;
   auto cls = s_.class_id;
-  auto neigh = list_.neigh;
-  auto nnum = list_.nnum;
+  const NeighborList list = list_;
   auto coeffs = coeffs_;
   auto walls = walls_;
   const int nwalls = nwalls_;
@@ -931,8 +921,8 @@ double Simulation::elastic_energy() const {
       "sievelab::elastic_energy", Kokkos::RangePolicy<ExecSpace>(0, np_),
       KOKKOS_LAMBDA(int i, double& sum) {
         const Vec3 xi = load(x, i);
-        for (int s = 0; s < nnum(i); ++s) {
-          const int j = neigh(i, s);
+        for (int s = 0; s < list.nnum(i); ++s) {
+          const int j = list.neigh(list.entry(i, s));
           const double delta = r(i) + r(j) - norm(box.min_image(xi - load(x, j)));
           if (delta > 0) sum += hertz_energy(coeffs(mat(i), mat(j)), r(i) * r(j) / (r(i) + r(j)), delta);
         }
@@ -955,8 +945,7 @@ void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector
   auto scene = s_.scene_id;
   auto cls = s_.class_id;
   auto r = s_.radius;
-  auto neigh = list_.neigh;
-  auto nnum = list_.nnum;
+  const NeighborList list = list_;
   auto walls = walls_;
   const int nwalls = nwalls_;
   const double t = time_;
@@ -964,8 +953,8 @@ void Simulation::contact_counts(std::vector<int>& particle_contacts, std::vector
   Kokkos::parallel_for(
       "sievelab::contact_counts", Kokkos::RangePolicy<ExecSpace>(0, np_), KOKKOS_LAMBDA(int i) {
         const Vec3 xi = load(x, i);
-        for (int s = 0; s < nnum(i); ++s) {
-          const int j = neigh(i, s);
+        for (int s = 0; s < list.nnum(i); ++s) {
+          const int j = list.neigh(list.entry(i, s));
           if (r(i) + r(j) - norm(box.min_image(xi - load(x, j))) > 0) {
             Kokkos::atomic_increment(&pc(i));
             Kokkos::atomic_increment(&pc(j));
@@ -1016,7 +1005,11 @@ std::size_t Simulation::bytes_per_particle() const {
   // (and the wall kernel's row list, allocated for every row)
   const std::size_t walls = static_cast<std::size_t>(s_.wall_hist.extent(1)) * 3 * sizeof(double) +
                             (nwalls_ > 0 ? sizeof(int) : 0);
-  const std::size_t list = static_cast<std::size_t>(list_.capacity) * (sizeof(int) + 3 * sizeof(double)) + sizeof(int);
+  const std::size_t entry = sizeof(int) + 3 * sizeof(double);  // partner + ξ
+  const std::size_t list =
+      list_.compressed
+          ? (np_ > 0 ? (static_cast<std::size_t>(list_.entries()) * entry + (np_ + 1) * sizeof(int)) / np_ : 0) + sizeof(int)
+          : static_cast<std::size_t>(list_.capacity) * entry + sizeof(int);
   // (the per-thread force copies of OpenMP, unless the pair forces of the current list run in blocks)
   const bool duplicated = kScatterDuplicated && !(pair_blocks_planned_ && pair_blocks_.blocks > 0);
   const std::size_t scatter = duplicated ? 2 * 3 * sizeof(double) * ExecSpace::concurrency() : 0;

@@ -58,6 +58,10 @@ struct SimOptions {
   // The wall kernel visits only the rows that may touch a wall before their next rebuild (find_wall_rows,
   // walls.hpp); true: every row, as it did before (for tests and benchmarks; the forces are the same).
   bool walls_visit_every_row = false;
+  // The half list's layout (kokkos_kernels/neighbor_list.hpp): 1 compressed rows, 0 padded rows, −1 the
+  // backend's choice (compressed on the host, where memory per particle counts; padded on GPUs, where a
+  // warp reads consecutive entries). The forces are the same either way (bit for bit on Serial).
+  int compressed_list = -1;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have
@@ -180,7 +184,8 @@ class Simulation {
   StepProfile& profile() { return profile_; }
   const StepProfile& profile() const { return profile_; }
 
-  // The neighbour list's width (slots per particle) and its mean and largest partner counts.
+  // The neighbour list's width (padded: slots per particle; compressed: the widest row at its build) and its
+  // mean and largest partner counts.
   struct ListStats {
     int capacity = 0, max_partners = 0;
     double mean_partners = 0;

@@ -74,6 +74,56 @@ void get_view(const ArchiveReader& r, const std::string& name, V& v) {
   Kokkos::deep_copy(v, h);
 }
 
+// The neighbour list row by row, whatever its layout in memory: row starts, partners, ξ (entry, 3).
+void put_list(ArchiveWriter& w, const HostListRows& h) {
+  std::vector<double> xi;
+  xi.reserve(3 * h.xi.size());
+  for (const auto& e : h.xi) xi.insert(xi.end(), e.begin(), e.end());
+  w.put("sim.list_start", std::vector<std::int32_t>(h.start.begin(), h.start.end()), {h.start.size()});
+  w.put("sim.list_partner", std::vector<std::int32_t>(h.partner.begin(), h.partner.end()), {h.partner.size()});
+  w.put("sim.list_xi", xi, {h.xi.size(), 3});
+}
+
+HostListRows get_list(const ArchiveReader& r, int np) {
+  HostListRows h;
+  std::vector<double> xi;
+  if (r.has("sim.list_start")) {
+    const auto start = r.int32s("sim.list_start");
+    const auto partner = r.int32s("sim.list_partner");
+    h.start.assign(start.begin(), start.end());
+    h.partner.assign(partner.begin(), partner.end());
+    xi = r.doubles("sim.list_xi");
+  } else {  // checkpoints of earlier versions: padded rows, (row, slot) and (row, slot, 3)
+    const auto shape = r.shape("sim.neigh");
+    const auto neigh = r.int32s("sim.neigh");
+    const auto nnum = r.int32s("sim.nnum");
+    const auto hist = r.doubles("sim.pair_hist");
+    if (shape.size() != 2 || shape[0] != nnum.size() || neigh.size() != shape[0] * shape[1] ||
+        hist.size() != 3 * neigh.size())
+      throw InputError("checkpoint: the neighbour list's arrays do not agree");
+    const std::size_t cap = shape[1];
+    h.start.push_back(0);
+    for (std::size_t i = 0; i < nnum.size(); ++i) {
+      if (nnum[i] < 0 || static_cast<std::size_t>(nnum[i]) > cap) throw InputError("checkpoint: a neighbour row is too long");
+      for (int s = 0; s < nnum[i]; ++s) {
+        h.partner.push_back(neigh[i * cap + s]);
+        xi.insert(xi.end(), hist.begin() + 3 * (i * cap + s), hist.begin() + 3 * (i * cap + s + 1));
+      }
+      h.start.push_back(static_cast<int>(h.partner.size()));
+    }
+  }
+  if (h.start.size() != static_cast<std::size_t>(np) + 1 || xi.size() != 3 * h.partner.size() ||
+      h.start.front() != 0 || h.start.back() != static_cast<int>(h.partner.size()))
+    throw InputError("checkpoint: inconsistent particle count or neighbour list");
+  for (std::size_t i = 0; i + 1 < h.start.size(); ++i)
+    if (h.start[i + 1] < h.start[i]) throw InputError("checkpoint: the neighbour list's row starts decrease");
+  for (const int j : h.partner)
+    if (j < 0 || j >= np) throw InputError("checkpoint: a neighbour index is out of range");
+  h.xi.resize(h.partner.size());
+  for (std::size_t e = 0; e < h.xi.size(); ++e) h.xi[e] = {xi[3 * e], xi[3 * e + 1], xi[3 * e + 2]};
+  return h;
+}
+
 }  // namespace
 
 void Simulation::save_state(ArchiveWriter& w) const {
@@ -103,9 +153,7 @@ void Simulation::save_state(ArchiveWriter& w) const {
   put_view(w, "sim.scene_id", s_.scene_id);
   put_view(w, "sim.tag", s_.tag);
   put_view(w, "sim.wall_hist", s_.wall_hist);
-  put_view(w, "sim.neigh", list_.neigh);
-  put_view(w, "sim.nnum", list_.nnum);
-  put_view(w, "sim.pair_hist", list_.hist);
+  put_list(w, host_rows(list_, np_));
   std::vector<std::int64_t> retired;  // scene, step of each scene taken out (their particles are gone)
   for (const RetiredScene& f : retired_) retired.insert(retired.end(), {f.scene, f.step});
   w.put("sim.retired", retired);
@@ -123,7 +171,7 @@ void Simulation::load_state(const ArchiveReader& r) {
   steps_ = r.scalar_int("sim.steps");
   rebuilds_ = r.scalar_int("sim.rebuilds");
   next_tag_ = static_cast<int>(r.scalar_int("sim.next_tag"));
-  list_.capacity = static_cast<int>(r.scalar_int("sim.capacity"));
+  list_.capacity = static_cast<int>(r.scalar_int("sim.capacity"));  // (padded lists: at least as wide again)
   time_ = r.scalar_double("sim.time");
   get_view(r, "sim.x", s_.x);
   get_view(r, "sim.v", s_.v);
@@ -141,11 +189,8 @@ void Simulation::load_state(const ArchiveReader& r) {
   get_view(r, "sim.scene_id", s_.scene_id);
   get_view(r, "sim.tag", s_.tag);
   get_view(r, "sim.wall_hist", s_.wall_hist);
-  get_view(r, "sim.neigh", list_.neigh);
-  get_view(r, "sim.nnum", list_.nnum);
-  get_view(r, "sim.pair_hist", list_.hist);
-  if (static_cast<int>(s_.x.extent(0)) != np_ || static_cast<int>(list_.neigh.extent(1)) != list_.capacity)
-    throw InputError("checkpoint: inconsistent particle count or neighbour capacity");
+  if (static_cast<int>(s_.x.extent(0)) != np_) throw InputError("checkpoint: inconsistent particle count");
+  list_ = device_list(get_list(r, np_), list_);
   retired_.clear();
   if (r.has("sim.retired")) {  // absent in checkpoints of earlier versions
     const std::vector<std::int64_t> retired = r.int64s("sim.retired");

@@ -81,37 +81,75 @@ struct OldRowOf {
   KOKKOS_INLINE_FUNCTION void operator()(int k) const { old_row(k) = rows(static_cast<int>(perm(k))); }
 };
 
-// Carries each new pair's history from the old lists (still in `list`), then stores the new lists in the
-// rebuilt rows of `list`.
-void carry_and_store_sub_lists(const NeighborList& sub, const NeighborList& list, const IntView& rows,
-                               const IntView& local, const IntView& old_row, const IntView& row0,
-                               const IntView& sub0, int n, bool carry) {
-  const View<int**> sn = sub.neigh;
-  const IntView snum = sub.nnum;
-  const HistoryView sh = sub.hist;
-  const NeighborList old = list;
-  const PaddedRows old_rows{old.neigh, old.nnum, old.hist};
+// Carries each new pair's history from the old lists (still in `list`) into the sub-lists.
+void carry_sub_history(const NeighborList& sub, const NeighborList& list, const IntView& local, const IntView& old_row,
+                       const IntView& row0, const IntView& sub0, int n, bool carry) {
+  const NeighborList sl = sub;
+  const ListRows old_rows{list};
   Kokkos::parallel_for(
       "sievelab::sub_history", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
         const int r = local(k);
-        for (int s = 0; s < snum(k); ++s) {
+        for (int s = 0; s < sl.nnum(k); ++s) {
+          const int e = sl.entry(k, s);
           if (!carry) {
-            sh(k, s, 0) = sh(k, s, 1) = sh(k, s, 2) = 0.0;
+            sl.hist(e, 0) = sl.hist(e, 1) = sl.hist(e, 2) = 0.0;
             continue;
           }
-          const int kj = sub0(r) + (sn(k, s) - row0(r));  // the partner's entry (same scene)
-          carry_pair_history(old_rows, old_row(k), old_row(kj), sh, k, s);
+          const int kj = sub0(r) + (sl.neigh(e) - row0(r));  // the partner's entry (same scene)
+          carry_pair_history(old_rows, old_row(k), old_row(kj), sl.hist, e);
         }
       });
+}
+
+// A padded list: the sub-lists stored in the rebuilt rows of `list` (as wide as the widest sub-list row);
+// the other rows are not touched.
+void store_sub_lists_padded(const NeighborList& sub, const NeighborList& list, const IntView& rows, int n) {
+  const NeighborList sl = sub, l = list;
   Kokkos::parallel_for(
       "sievelab::sub_list_store", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
         const int i = rows(k);
-        old.nnum(i) = snum(k);
-        for (int s = 0; s < snum(k); ++s) {
-          old.neigh(i, s) = sn(k, s);
-          for (int c = 0; c < 3; ++c) old.hist(i, s, c) = sh(k, s, c);
+        l.nnum(i) = sl.nnum(k);
+        for (int s = 0; s < sl.nnum(k); ++s) {
+          const int a = sl.entry(k, s), b = l.entry(i, s);
+          l.neigh(b) = sl.neigh(a);
+          for (int c = 0; c < 3; ++c) l.hist(b, c) = sl.hist(a, c);
         }
       });
+}
+
+// A compressed list: a new list of np rows, the rebuilt rows from the sub-lists and the others from `list`.
+NeighborList merge_sub_lists_compressed(const NeighborList& sub, const NeighborList& list, const IntView& rows, int n,
+                                        int np) {
+  const IntView sub_of("sub_of_row", np);  // the sub-list entry of each rebuilt row, else −1
+  Kokkos::deep_copy(sub_of, -1);
+  Kokkos::parallel_for(
+      "sievelab::sub_of_row", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) { sub_of(rows(k)) = k; });
+  NeighborList merged;
+  merged.compressed = true;
+  merged.fit(np);
+  const NeighborList sl = sub, l = list, m = merged;
+  int widest = 0;
+  Kokkos::parallel_reduce(
+      "sievelab::merge_nnum", Kokkos::RangePolicy<ExecSpace>(0, np),
+      KOKKOS_LAMBDA(int i, int& mx) {
+        const int k = sub_of(i);
+        m.nnum(i) = k >= 0 ? sl.nnum(k) : l.nnum(i);
+        if (m.nnum(i) > mx) mx = m.nnum(i);
+      },
+      Kokkos::Max<int>(widest));
+  place_compressed_rows(merged, np);
+  merged.capacity = widest > 0 ? widest : 0;
+  const NeighborList mm = merged;
+  Kokkos::parallel_for(
+      "sievelab::merge_rows", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
+        const int k = sub_of(i);
+        for (int s = 0; s < mm.nnum(i); ++s) {
+          const int a = k >= 0 ? sl.entry(k, s) : l.entry(i, s), b = mm.entry(i, s);
+          mm.neigh(b) = k >= 0 ? sl.neigh(a) : l.neigh(a);
+          for (int c = 0; c < 3; ++c) mm.hist(b, c) = k >= 0 ? sl.hist(a, c) : l.hist(a, c);
+        }
+      });
+  return merged;
 }
 
 }  // namespace
@@ -160,20 +198,24 @@ bool Simulation::rebuild_partial(const std::vector<int>& rebuild) {
 
   // the lists of the rebuilt rows, built aside (the old ones still hold the history to carry over)
   NeighborList& sub = sub_list_;
-  sub.capacity = list_.capacity;
-  for (;;) {
-    sub.fit(n, true);
-    const int need = build_half_list(grid, box_, s_.x_build, s_.radius, s_.scene_id, n, skin_, sorted.cell_start,
-                                     sorted.cell_count, sub, rows, local);
-    if (need <= sub.capacity) break;
-    sub.capacity = need + need / 4 + 1;
-    Kokkos::resize(list_.neigh, np_, sub.capacity);  // wider for every row; rows kept
-    Kokkos::resize(list_.hist, np_, sub.capacity);
-    list_.capacity = sub.capacity;
+  sub.compressed = list_.compressed;
+  sub.capacity = std::max(sub.capacity, list_.capacity);
+  build_half_list(HalfListSearch{grid, box_, s_.x_build, s_.radius, s_.scene_id, skin_, sorted.cell_start,
+                                 sorted.cell_count, rows, local},
+                  n, sub, true);
+  if (!list_.compressed && sub.capacity > list_.capacity) {  // wider rows for every row; rows kept
+    NeighborList wide;
+    wide.capacity = sub.capacity;
+    copy_list_rows(list_, wide, np_);
+    list_ = wide;
   }
   profile_.mark(StepProfile::RebuildList);
 
-  carry_and_store_sub_lists(sub, list_, rows, local, old_row, d_row0, d_sub0, n, friction_);
+  carry_sub_history(sub, list_, local, old_row, d_row0, d_sub0, n, friction_);
+  if (list_.compressed)
+    list_ = merge_sub_lists_compressed(sub, list_, rows, n, np_);
+  else
+    store_sub_lists_padded(sub, list_, rows, n);
   if (!keep_spares_) sub.release();
   Kokkos::deep_copy(moved_, 0);
   ++rebuilds_;

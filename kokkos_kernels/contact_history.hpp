@@ -1,13 +1,12 @@
 #pragma once
-// The tangential history of the live contacts only, packed row by row (compressed rows): what a rebuild on
-// the host keeps of the old neighbour list, so that the old padded list can be freed before the new one is
-// allocated. A padded list holds `capacity` slots of 28 bytes per particle (partner + ξ), the widest row's
-// count; in a settled bed that is 12–16 half-list slots against about 3 contacts per particle. Holding two
-// padded lists at a rebuild was the peak of the memory per particle (issue 2 §4); the packed history is
-// about a sixth of one list.
+// The tangential history of the live contacts only, packed row by row: what a rebuild on the host keeps of
+// the old neighbour list, so that the old list can be freed before the new one is allocated. A list holds
+// 28 bytes per entry (partner + ξ), ~6 entries per particle in a settled bed (12–16 slots when padded),
+// against about 3 contacts per particle with a history. Holding two lists at a rebuild was the peak of the
+// memory per particle (issue 2 §4); the packed history is about half of one compressed list.
 //
 // Only slots with ξ ≠ 0 are kept: a slot with ξ = 0 carries zero to the new list whether it is kept or
-// not, so the new list's history is the same, bit for bit, as remap_history's from the padded list.
+// not, so the new list's history is the same, bit for bit, as remap_history's from the old list.
 #include "kokkos_kernels/neighbor_list.hpp"
 
 namespace sievelab {
@@ -22,9 +21,7 @@ struct PackedHistory {
 inline PackedHistory pack_history(const NeighborList& list, int np) {
   PackedHistory p;
   p.start = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "packed_hist_start"), np + 1);
-  auto neigh = list.neigh;
-  auto nnum = list.nnum;
-  auto hist = list.hist;
+  const NeighborList l = list;
   auto start = p.start;
   int total = 0;
   Kokkos::parallel_scan(
@@ -32,7 +29,7 @@ inline PackedHistory pack_history(const NeighborList& list, int np) {
       KOKKOS_LAMBDA(int i, int& offset, bool final) {
         if (final) start(i) = offset;
         if (i < np)
-          for (int s = 0; s < nnum(i); ++s) offset += history_live(hist, i, s) ? 1 : 0;
+          for (int s = 0; s < l.nnum(i); ++s) offset += history_live(l.hist, l.entry(i, s)) ? 1 : 0;
       },
       total);
   p.partner = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "packed_hist_partner"), total);
@@ -42,10 +39,11 @@ inline PackedHistory pack_history(const NeighborList& list, int np) {
   Kokkos::parallel_for(
       "sievelab::pack_history_fill", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
         int e = start(i);
-        for (int s = 0; s < nnum(i); ++s) {
-          if (!history_live(hist, i, s)) continue;
-          partner(e) = neigh(i, s);
-          for (int c = 0; c < 3; ++c) xi(e, c) = hist(i, s, c);
+        for (int s = 0; s < l.nnum(i); ++s) {
+          const int from = l.entry(i, s);
+          if (!history_live(l.hist, from)) continue;
+          partner(e) = l.neigh(from);
+          for (int c = 0; c < 3; ++c) xi(e, c) = l.hist(from, c);
           ++e;
         }
       });
@@ -63,7 +61,8 @@ struct PackedRows {
 };
 
 // remap_history from packed rows: a pair found under either partner keeps its ξ, a new pair starts at zero.
-inline void remap_history(const PackedHistory& old, const View<const SortIndex*>& perm, NeighborList& list, int np) {
+inline void remap_history(const PackedHistory& old, const View<const SortIndex*>& perm, const NeighborList& list,
+                          int np) {
   remap_history(PackedRows{old.start, old.partner, old.xi}, perm, list, np);
 }
 

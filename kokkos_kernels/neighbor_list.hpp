@@ -3,6 +3,10 @@
 // Rebuilt only when some particle moved more than skin/2 since the last build (see integrate.hpp).
 #include <Kokkos_Sort.hpp>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 #include "kokkos_kernels/box.hpp"
 
 namespace sievelab {
@@ -10,28 +14,79 @@ namespace sievelab {
 // Index type of Kokkos::BinSort's permutation and offsets (size_t on the host, unsigned int on CUDA).
 using SortIndex = MemSpace::size_type;
 
+using PairHistoryView = View<double* [3]>;  // tangential displacement per list entry, Eq. 4.4
+
+// The half list: row i's partners (each > i) and their tangential history, in one of two layouts.
+//  - Compressed (the host's default): the rows packed one after another, row i at entries offset(i) ..
+//    offset(i) + nnum(i) − 1. Memory follows the pairs present, 28 bytes (partner + ξ) per pair.
+//  - Padded (the GPU's default): `capacity` slots per row, the widest row's count; slot s of row i is entry
+//    i·capacity + s on the host, i + s·rows on a GPU (consecutive threads read consecutive entries). A
+//    rebuild writes every row in one pass; a settled bed holds 12–16 slots a row for ~6 pairs.
+// Kernels read slot s of row i at entry first(i) + s·stride(), whatever the layout (ListLayout, SimOptions).
+enum class ListLayout : int { Padded = 0, Compressed = 1 };
+constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+constexpr ListLayout kDefaultListLayout = kHostMemory ? ListLayout::Compressed : ListLayout::Padded;
+
 struct NeighborList {
-  View<int**> neigh;  // (particle, slot) → partner index, partner > particle
-  IntView nnum;       // partners per particle
-  HistoryView hist;   // tangential displacement per (particle, slot), Eq. 4.4
-  int capacity = 0;
-  // Arrays for n rows (at least n with at_least) of `capacity` slots, reallocated only when they differ.
+  IntView nnum;           // partners per row
+  View<int*> offset;      // Compressed: row i's first entry (rows + 1 values); Padded: empty
+  View<int*> neigh;       // partner of each entry
+  PairHistoryView hist;   // ξ of each entry
+  int capacity = 0;       // Padded: slots per row; Compressed: the widest row when last built
+  int rows = 0;
+  bool compressed = false;
+
+  KOKKOS_INLINE_FUNCTION int first(int i) const {
+    return compressed ? offset(i) : (kHostMemory ? i * capacity : i);
+  }
+  KOKKOS_INLINE_FUNCTION int stride() const { return compressed || kHostMemory ? 1 : rows; }
+  KOKKOS_INLINE_FUNCTION int entry(int i, int s) const { return first(i) + s * stride(); }
+  int entries() const { return static_cast<int>(neigh.extent(0)); }
+
+  // Padded: arrays for n rows (at least n with at_least) of `capacity` slots, reallocated only when they
+  // differ. Compressed: the row arrays only (the entries come with the build).
   void fit(int n, bool at_least = false) {
-    const std::size_t rows = static_cast<std::size_t>(n);
-    const bool fits = (at_least ? neigh.extent(0) >= rows : neigh.extent(0) == rows) &&
-                      neigh.extent(1) == static_cast<std::size_t>(capacity);
+    const std::size_t need = static_cast<std::size_t>(n);
+    const std::size_t slots = compressed ? 0 : need * static_cast<std::size_t>(capacity);
+    const bool fits = (at_least ? nnum.extent(0) >= need : nnum.extent(0) == need) &&
+                      (compressed ? offset.extent(0) == nnum.extent(0) + 1
+                                  : neigh.extent(0) == nnum.extent(0) * static_cast<std::size_t>(capacity));
     if (fits) return;
     release();  // the old arrays go before the new ones come (their contents are rebuilt anyway)
-    neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), n, capacity);
+    rows = n;
     nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), n);
-    hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), n, capacity);
+    if (compressed) {
+      offset = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh_offset"), n + 1);
+    } else {
+      neigh = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), slots);
+      hist = PairHistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), slots);
+    }
   }
-  // Frees the arrays and keeps the width (a spare list on the host, where spares are not kept).
+  // Frees the arrays and keeps the layout and width (a spare list on the host, where spares are not kept).
   void release() {
-    neigh = View<int**>();
     nnum = IntView();
-    hist = HistoryView();
+    offset = View<int*>();
+    neigh = View<int*>();
+    hist = PairHistoryView();
+    rows = 0;
   }
+  // An empty list of n rows (zero partners each).
+  void make_empty(int n, ListLayout layout, int slots = 8) {
+    compressed = layout == ListLayout::Compressed;
+    capacity = slots;
+    release();
+    fit(n);
+    Kokkos::deep_copy(nnum, 0);
+    if (compressed) {
+      Kokkos::deep_copy(offset, 0);
+      neigh = View<int*>("neigh", 0);
+      hist = PairHistoryView("pair_hist", 0);
+    } else {
+      Kokkos::deep_copy(hist, 0.0);
+    }
+  }
+  // Rows rows .. n − 1 appended, empty (particles added; the next rebuild lists them).
+  void add_empty_rows(int n);
 };
 
 // A regular grid of cells at least one cut-off wide (cut-off = 2·r_max + skin), one copy per scene: the
@@ -212,89 +267,195 @@ V permuted(const V& in, const P& perm) {
   return v;
 }
 
-// Fills the half list for particles already sorted by cell. Returns the largest partner count, so that
-// the caller can grow the list and build again when it did not fit.
-// With `rows` (a partial rebuild), list row k is for particle rows(k), the cells hold entries k of the
-// sorted sub-range (cell_scene: each entry's scene in the grid) and partners are stored as rows.
-inline int build_half_list(const CellGrid& g, const Box& box, const VecView& x, const ScalarView& radius,
-                           const IntView& scene, int np, double skin, const View<const SortIndex*>& cell_start,
-                           const View<const int*>& cell_count, NeighborList& list, const IntView& rows = IntView(),
-                           const IntView& cell_scene = IntView()) {
-  auto neigh = list.neigh;
-  auto nnum = list.nnum;
-  const int cap = list.capacity;
-  const bool mapped = rows.extent(0) > 0;
-  int max_count = 0;
-  Kokkos::parallel_reduce(
-      "sievelab::half_list", Kokkos::RangePolicy<ExecSpace>(0, np),
-      KOKKOS_LAMBDA(int k, int& mx) {
-        const int i = mapped ? rows(k) : k;
-        const Vec3 xi = load(x, i);
-        const double ri = radius(i);
-        const int si = scene(i);
-        const int base = g.scene_base(mapped ? cell_scene(k) : si);
-        const int c[3] = {g.coord(0, xi.x), g.coord(1, xi.y), g.coord(2, xi.z)};
-        int lo[3], hi[3];
-        for (int a = 0; a < 3; ++a) {
-          if (g.periodic[a] && g.n[a] < 3) {  // every cell of a short periodic axis, each once
-            lo[a] = 0;
-            hi[a] = g.n[a] - 1;
-          } else {
-            lo[a] = c[a] - 1;
-            hi[a] = c[a] + 1;
+// The search of the half list for particles already sorted by cell: entry k's partners j > i (i = k, or
+// rows(k) in a partial rebuild, whose cells hold entries k of the sorted sub-range, cell_scene giving each
+// entry's scene in the grid, and whose partners are rows) within r_i + r_j + skin, in cell order.
+struct HalfListSearch {
+  CellGrid g;
+  Box box;
+  VecView x;
+  ScalarView radius;
+  IntView scene;
+  double skin = 0;
+  View<const SortIndex*> cell_start;
+  View<const int*> cell_count;
+  IntView rows, cell_scene;  // empty: not a partial rebuild
+
+  // Calls visit(n, j) for the n-th partner j of entry k; returns the number of partners.
+  template <class Visit>
+  KOKKOS_INLINE_FUNCTION int operator()(int k, const Visit& visit) const {
+    const bool mapped = rows.extent(0) > 0;
+    const int i = mapped ? rows(k) : k;
+    const Vec3 xi = load(x, i);
+    const double ri = radius(i);
+    const int si = scene(i);
+    const int base = g.scene_base(mapped ? cell_scene(k) : si);
+    const int c[3] = {g.coord(0, xi.x), g.coord(1, xi.y), g.coord(2, xi.z)};
+    const int own = base + g.index(c[0], c[1], c[2]);  // the cell entry k was sorted into
+    // the neighbouring cells along each axis (wrapped on a periodic axis, cut off at the grid's ends), in the
+    // order of the offsets −1, 0, +1; worked out once per axis rather than once per cell
+    int nc[3], cells[3][3];
+    for (int a = 0; a < 3; ++a) {
+      nc[a] = 0;
+      if (g.periodic[a] && g.n[a] < 3) {  // every cell of a short periodic axis, each once
+        for (int m = 0; m < g.n[a]; ++m) cells[a][nc[a]++] = m;
+        continue;
+      }
+      for (int d = c[a] - 1; d <= c[a] + 1; ++d) {
+        if (g.periodic[a]) cells[a][nc[a]++] = (d + g.n[a]) % g.n[a];
+        else if (d >= 0 && d < g.n[a]) cells[a][nc[a]++] = d;
+      }
+    }
+    int count = 0;
+    for (int cz = 0; cz < nc[2]; ++cz)
+      for (int cy = 0; cy < nc[1]; ++cy)
+        for (int cx = 0; cx < nc[0]; ++cx) {
+          const int cell = base + g.index(cells[0][cx], cells[1][cy], cells[2][cz]);
+          // entries are sorted by cell, so a cell below k's own holds entries below k only, whose rows are
+          // below i: none is a partner (j > i), and half of the 27 cells need no visit
+          if (cell < own) continue;
+          const int begin = static_cast<int>(cell_start(cell));
+          const int end = begin + cell_count(cell);
+          for (int e = begin; e < end; ++e) {
+            const int j = mapped ? rows(e) : e;
+            if (j <= i || scene(j) != si) continue;  // (other scenes only where they share the grid)
+            const Vec3 d = box.min_image(xi - load(x, j));
+            const double cut = ri + radius(j) + skin;
+            if (dot(d, d) < cut * cut) visit(count++, j);
           }
         }
-        int count = 0;
-        for (int dz = lo[2]; dz <= hi[2]; ++dz)
-          for (int dy = lo[1]; dy <= hi[1]; ++dy)
-            for (int dx = lo[0]; dx <= hi[0]; ++dx) {
-              int cc[3] = {dx, dy, dz};
-              bool inside = true;
-              for (int a = 0; a < 3; ++a) {
-                if (g.periodic[a] && g.n[a] >= 3) {
-                  cc[a] = (cc[a] + g.n[a]) % g.n[a];
-                } else if (cc[a] < 0 || cc[a] >= g.n[a]) {
-                  inside = false;
-                }
-              }
-              if (!inside) continue;
-              const int cell = base + g.index(cc[0], cc[1], cc[2]);
-              const int begin = static_cast<int>(cell_start(cell));
-              const int end = begin + cell_count(cell);
-              for (int e = begin; e < end; ++e) {
-                const int j = mapped ? rows(e) : e;
-                if (j <= i || scene(j) != si) continue;  // (other scenes only where they share the grid)
-                const Vec3 d = box.min_image(xi - load(x, j));
-                const double cut = ri + radius(j) + skin;
-                if (dot(d, d) < cut * cut) {
-                  if (count < cap) neigh(k, count) = j;
-                  ++count;
-                }
-              }
-            }
-        nnum(k) = count < cap ? count : cap;
-        if (count > mx) mx = count;
+    return count;
+  }
+};
+
+// A compressed list's offsets from its row counts (rows n .. of a larger allocation count as empty), and its
+// entry arrays sized for the total (reallocated only when the total changed; their contents are not kept).
+inline void place_compressed_rows(NeighborList& list, int n) {
+  const IntView nnum = list.nnum;
+  const View<int*> offset = list.offset;
+  int total = 0;
+  Kokkos::parallel_scan(
+      "sievelab::list_offsets", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(nnum.extent(0)) + 1),
+      KOKKOS_LAMBDA(int k, int& sum, bool final) {
+        if (final) offset(k) = sum;
+        if (k < n) sum += nnum(k);
       },
-      Kokkos::Max<int>(max_count));
-  return max_count;
+      total);
+  if (list.neigh.extent(0) == static_cast<std::size_t>(total) && list.hist.extent(0) == list.neigh.extent(0)) return;
+  list.neigh = View<int*>();  // (the old arrays go before the new ones come)
+  list.hist = PairHistoryView();
+  list.neigh = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), total);
+  list.hist = PairHistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), total);
 }
 
-// The old list's rows as carry_pair_history reads them: entries begin(r) .. end(r) − 1 of row r, each a partner
-// and its ξ. PaddedRows is a padded list (slot t of row r); PackedRows (contact_history.hpp) packed rows.
-struct PaddedRows {
-  View<int**> neigh;
-  IntView nnum;
-  HistoryView hist;
+// Builds the half list of entries 0 .. n−1 into `list` (its arrays fitted to n rows, at least n with
+// at_least; a list of the other layout keeps its layout). Padded: one pass, repeated with wider rows while
+// some row does not fit. Compressed: a pass that counts, the offsets, a pass that fills. The partners of a
+// row come in the same order either way. Sets list.capacity to at least the widest row.
+inline void build_half_list(const HalfListSearch& search, int n, NeighborList& list, bool at_least = false) {
+  if (list.compressed) {
+    list.fit(n, at_least);
+    auto nnum = list.nnum;
+    auto offset = list.offset;
+    int widest = 0;
+    Kokkos::parallel_reduce(
+        "sievelab::half_list_count", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int k, int& mx) {
+          const int count = search(k, [](int, int) {});
+          nnum(k) = count;
+          if (count > mx) mx = count;
+        },
+        Kokkos::Max<int>(widest));
+    place_compressed_rows(list, n);
+    auto neigh = list.neigh;
+    Kokkos::parallel_for(
+        "sievelab::half_list_fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+          const int e0 = offset(k);
+          search(k, [&](int s, int j) { neigh(e0 + s) = j; });
+        });
+    list.capacity = widest > 0 ? widest : 0;
+    return;
+  }
+  for (;;) {
+    list.fit(n, at_least);
+    const NeighborList l = list;
+    const int cap = l.capacity;
+    int widest = 0;
+    Kokkos::parallel_reduce(
+        "sievelab::half_list", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(int k, int& mx) {
+          const int e0 = l.first(k), step = l.stride();
+          const int count = search(k, [&](int s, int j) {
+            if (s < cap) l.neigh(e0 + s * step) = j;
+          });
+          l.nnum(k) = count < cap ? count : cap;
+          if (count > mx) mx = count;
+        },
+        Kokkos::Max<int>(widest));
+    if (widest <= list.capacity) return;
+    list.capacity = widest + widest / 4 + 1;
+  }
+}
+
+// Rows 0 .. n−1 of `in` copied to `out` of any layout (out's rows fitted for n rows; a padded `out` as wide
+// as in's widest row, or wider). Used where a list changes layout or shape: a checkpoint, added rows.
+inline void copy_list_rows(const NeighborList& in, NeighborList& out, int n) {
+  out.fit(n, true);
+  auto onum = out.nnum;
+  const NeighborList src = in;
+  Kokkos::parallel_for(
+      "sievelab::copy_list_nnum", Kokkos::RangePolicy<ExecSpace>(0, static_cast<int>(onum.extent(0))),
+      KOKKOS_LAMBDA(int i) { onum(i) = i < n ? src.nnum(i) : 0; });
+  if (out.compressed) {
+    place_compressed_rows(out, n);
+  } else {
+    Kokkos::deep_copy(out.hist, 0.0);  // (padding slots: zero, as a fresh list's)
+  }
+  const NeighborList dst = out;
+  Kokkos::parallel_for(
+      "sievelab::copy_list_rows", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int i) {
+        for (int s = 0; s < src.nnum(i); ++s) {
+          const int a = src.entry(i, s), b = dst.entry(i, s);
+          dst.neigh(b) = src.neigh(a);
+          for (int c = 0; c < 3; ++c) dst.hist(b, c) = src.hist(a, c);
+        }
+      });
+}
+
+inline void NeighborList::add_empty_rows(int n) {
+  if (n <= rows) return;
+  const int old = rows;
+  if (compressed) {
+    Kokkos::resize(nnum, n);  // (zero-filled new rows)
+    Kokkos::resize(offset, n + 1);
+    auto off = offset;
+    Kokkos::parallel_for(
+        "sievelab::list_new_offsets", Kokkos::RangePolicy<ExecSpace>(old + 1, n + 1),
+        KOKKOS_LAMBDA(int k) { off(k) = off(old); });
+    rows = n;
+    return;
+  }
+  NeighborList grown;
+  grown.capacity = capacity;
+  grown.fit(n);
+  copy_list_rows(*this, grown, old);
+  *this = grown;
+}
+
+// The old list's rows as carry_pair_history reads them: entries begin(r) .. end(r) − 1 of row r, each a
+// partner and its ξ. ListRows reads a list (either layout); PackedRows (contact_history.hpp) packed rows.
+struct ListRows {
+  NeighborList list;
   KOKKOS_INLINE_FUNCTION int begin(int) const { return 0; }
-  KOKKOS_INLINE_FUNCTION int end(int r) const { return nnum(r); }
-  KOKKOS_INLINE_FUNCTION int partner(int r, int e) const { return neigh(r, e); }
-  KOKKOS_INLINE_FUNCTION double xi(int r, int e, int c) const { return hist(r, e, c); }
+  KOKKOS_INLINE_FUNCTION int end(int r) const { return list.nnum(r); }
+  KOKKOS_INLINE_FUNCTION int partner(int r, int e) const { return list.neigh(list.entry(r, e)); }
+  KOKKOS_INLINE_FUNCTION double xi(int r, int e, int c) const { return list.hist(list.entry(r, e), c); }
 };
 
 // Carries the tangential history across a rebuild: the ξ the old rows hold for the pair of old rows (io, jo),
-// found under either partner (ξ_ji = −ξ_ij), zero for a new pair; written to slot s of row k of `nh`.
+// found under either partner (ξ_ji = −ξ_ij), zero for a new pair; written to entry `to` of `nh`.
 template <class Rows>
-KOKKOS_INLINE_FUNCTION void carry_pair_history(const Rows& old, int io, int jo, const HistoryView& nh, int k, int s) {
+KOKKOS_INLINE_FUNCTION void carry_pair_history(const Rows& old, int io, int jo, const PairHistoryView& nh, int to) {
   double h[3] = {0, 0, 0};
   bool found = false;
   for (int e = old.begin(io); e < old.end(io) && !found; ++e)
@@ -307,26 +468,84 @@ KOKKOS_INLINE_FUNCTION void carry_pair_history(const Rows& old, int io, int jo, 
       for (int c = 0; c < 3; ++c) h[c] = -old.xi(jo, e, c);
       found = true;
     }
-  for (int c = 0; c < 3; ++c) nh(k, s, c) = h[c];
+  for (int c = 0; c < 3; ++c) nh(to, c) = h[c];
 }
 
 // Writes the history of every slot of `list` (rows in the new order; perm maps new row → old row) from the
 // old rows.
 template <class Rows>
-inline void remap_history(const Rows& old, const View<const SortIndex*>& perm, NeighborList& list, int np) {
-  auto nn = list.neigh;
-  auto nnum = list.nnum;
-  auto nh = list.hist;
+inline void remap_history(const Rows& old, const View<const SortIndex*>& perm, const NeighborList& list, int np) {
+  const NeighborList l = list;
   Kokkos::parallel_for(
       "sievelab::remap_history", Kokkos::RangePolicy<ExecSpace>(0, np), KOKKOS_LAMBDA(int i) {
         const int io = static_cast<int>(perm(i));
-        for (int s = 0; s < nnum(i); ++s) carry_pair_history(old, io, static_cast<int>(perm(nn(i, s))), nh, i, s);
+        for (int s = 0; s < l.nnum(i); ++s) {
+          const int e = l.entry(i, s);
+          carry_pair_history(old, io, static_cast<int>(perm(l.neigh(e))), l.hist, e);
+        }
       });
 }
 
-inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, NeighborList& list,
+inline void remap_history(const NeighborList& old_list, const View<const SortIndex*>& perm, const NeighborList& list,
                           int np) {
-  remap_history(PaddedRows{old_list.neigh, old_list.nnum, old_list.hist}, perm, list, np);
+  remap_history(ListRows{old_list}, perm, list, np);
 }
+
+// The list on the host, packed row by row (checks, error messages, checkpoints and tests): row i's
+// partners are partner[start[i]] .. partner[start[i + 1] − 1], each with its ξ.
+struct HostListRows {
+  std::vector<int> start, partner;
+  std::vector<std::array<double, 3>> xi;
+  int partners(int i) const { return start[i + 1] - start[i]; }
+};
+inline HostListRows host_rows(const NeighborList& list, int n) {
+  NeighborList packed;
+  packed.compressed = true;
+  copy_list_rows(list, packed, n);
+  const auto H = Kokkos::HostSpace();
+  const auto off = Kokkos::create_mirror_view_and_copy(H, packed.offset);
+  const auto neigh = Kokkos::create_mirror_view_and_copy(H, packed.neigh);
+  const auto hist = Kokkos::create_mirror_view_and_copy(H, packed.hist);
+  HostListRows h;
+  h.start.assign(off.data(), off.data() + n + 1);
+  h.partner.assign(neigh.data(), neigh.data() + neigh.extent(0));
+  h.xi.resize(neigh.extent(0));
+  for (std::size_t e = 0; e < h.xi.size(); ++e) h.xi[e] = {hist(e, 0), hist(e, 1), hist(e, 2)};
+  return h;
+}
+// The list `h` describes, in the layout of `like` (compressed, or padded at least as wide as like).
+inline NeighborList device_list(const HostListRows& h, const NeighborList& like) {
+  const int n = static_cast<int>(h.start.size()) - 1;
+  NeighborList packed;
+  packed.compressed = true;
+  packed.fit(n);
+  const int total = static_cast<int>(h.partner.size());
+  packed.neigh = View<int*>("neigh", total);
+  packed.hist = PairHistoryView("pair_hist", total);
+  auto hn = Kokkos::create_mirror_view(packed.nnum);
+  auto ho = Kokkos::create_mirror_view(packed.offset);
+  auto hp = Kokkos::create_mirror_view(packed.neigh);
+  auto hx = Kokkos::create_mirror_view(packed.hist);
+  int widest = 0;
+  for (int i = 0; i <= n; ++i) ho(i) = h.start[i];
+  for (int i = 0; i < n; ++i) widest = std::max(widest, hn(i) = h.partners(i));
+  for (int e = 0; e < total; ++e) {
+    hp(e) = h.partner[e];
+    for (int c = 0; c < 3; ++c) hx(e, c) = h.xi[e][c];
+  }
+  Kokkos::deep_copy(packed.nnum, hn);
+  Kokkos::deep_copy(packed.offset, ho);
+  Kokkos::deep_copy(packed.neigh, hp);
+  Kokkos::deep_copy(packed.hist, hx);
+  packed.capacity = widest;
+  if (like.compressed) return packed;
+  NeighborList out;
+  out.capacity = std::max(like.capacity, widest);
+  copy_list_rows(packed, out, n);
+  return out;
+}
+
+// Zero history in every entry (a list whose scene has no friction).
+inline void clear_history(const NeighborList& list) { Kokkos::deep_copy(list.hist, 0.0); }
 
 }  // namespace sievelab

@@ -16,19 +16,20 @@
 // scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then.
 #include <Kokkos_Core.hpp>
 
-#include "kokkos_kernels/types.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 
 namespace sievelab {
 
 // The largest j − i over the half list (0 when it holds no pair).
-inline int max_pair_span(const View<int**>& neigh, const IntView& nnum, int np) {
+inline int max_pair_span(const NeighborList& list, int np) {
+  const NeighborList l = list;
   int span = 0;
   Kokkos::parallel_reduce(
       "sievelab::pair_span", Kokkos::RangePolicy<ExecSpace>(0, np),
       KOKKOS_LAMBDA(int i, int& m) {
-        const int count = nnum(i);
+        const int count = l.nnum(i);
         for (int s = 0; s < count; ++s) {
-          const int d = neigh(i, s) - i;
+          const int d = l.neigh(l.entry(i, s)) - i;
           if (d > m) m = d;
         }
       },

@@ -8,6 +8,7 @@
 
 #include "kokkos_kernels/box.hpp"
 #include "kokkos_kernels/contact_law.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 
 namespace sievelab {
 
@@ -27,9 +28,7 @@ struct PairForceData {
   ScalarView w_inv_norm;
   ScalarView radius, mass;
   IntView material;
-  View<int**> neigh;
-  IntView nnum;
-  HistoryView hist;
+  NeighborList list;  // the half list and its pair history (either layout)
   View<PairCoeffs**> coeffs;
   ScatterVec force, torque;
   DirectVec force_direct, torque_direct;  // the kernel's Direct variant adds through these instead
@@ -55,6 +54,8 @@ struct PairForceKernelT : PairForceData {
   // Reduces the largest overlap relative to the smaller diameter (stability monitor).
   template <bool Friction, bool Rolling>
   KOKKOS_INLINE_FUNCTION void operator()(TagPair<Friction, Rolling>, const int i, double& max_ratio) const {
+    const int count = list.nnum(i);
+    if (count == 0) return;  // (most rows of a loose or falling bed: nothing to load, nothing to add)
     auto fa = access(force, force_direct);
     auto ta = access(torque, torque_direct);
     const Vec3 xi = load(x, i);
@@ -64,18 +65,22 @@ struct PairForceKernelT : PairForceData {
     const int mat_i = material(i);
     const V wi_hat = static_cast<Real>(w_inv_norm(i)) * wi;
     V fi{0, 0, 0}, ti{0, 0, 0};
-    const int count = nnum(i);
+    bool touched = false;
+    const int e0 = list.first(i), step = list.stride();
+    const PairHistoryView& hist = list.hist;
     for (int s = 0; s < count; ++s) {
-      const int j = neigh(i, s);
+      const int e = e0 + s * step;
+      const int j = list.neigh(e);
       const Vec3 d = box.min_image(xi - load(x, j));  // from j to i
       const double rj = radius(j);
       const double rsum = ri + rj;
       const double dist2 = dot(d, d);
       if (dist2 >= rsum * rsum) {
         // contact ended (or never began): forget its history; write only when there is something to forget
-        if (Friction) forget_history(hist, i, s);
+        if (Friction) forget_history(hist, e);
         continue;
       }
+      touched = true;
       const double dist = Kokkos::Experimental::sqrt(dist2);
       const double delta = rsum - dist;
       const double dmin = 2.0 * (ri < rj ? ri : rj);
@@ -98,9 +103,9 @@ struct PairForceKernelT : PairForceData {
       V tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
       if (Friction) {
         const V vt = vrel - vn * n;
-        V xs = convert<Real>(load(hist, i, s));
+        V xs = convert<Real>(load(hist, e));
         const V ft = tangential_force(c, fn, static_cast<Real>(delta), n, vt, static_cast<Real>(dt), xs);
-        store(hist, i, s, convert<double>(xs));
+        store(hist, e, convert<double>(xs));
         fij = fij + ft;
         tij = Real(-1) * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
       }
@@ -115,6 +120,7 @@ struct PairForceKernelT : PairForceData {
       add_to(fa, j, convert<double>(Real(-1) * fij));
       add_to(ta, j, convert<double>(tj_c));
     }
+    if (!touched) return;  // (pairs listed, none in contact: the sums are zero)
     add_to(fa, i, convert<double>(fi));
     add_to(ta, i, convert<double>(ti));
   }

@@ -14,7 +14,7 @@ using View = Kokkos::View<T, DeviceType>;
 using VecView = View<double* [3]>;   // x, v, ω, F, T (structure of arrays per component on GPUs)
 using ScalarView = View<double*>;
 using IntView = View<int*>;
-using HistoryView = View<double** [3]>;  // tangential displacement per (particle, slot)
+using HistoryView = View<double** [3]>;  // tangential displacement per (particle, wall slot)
 // One double in device memory, e.g. where a reduction leaves its result without the host waiting for it.
 using DeviceScalar = Kokkos::View<double, MemSpace>;
 
@@ -100,6 +100,15 @@ KOKKOS_INLINE_FUNCTION bool history_live(const H& h, int i, int s) {
 template <class H>
 KOKKOS_INLINE_FUNCTION void forget_history(const H& h, int i, int s) {
   if (history_live(h, i, s)) h(i, s, 0) = h(i, s, 1) = h(i, s, 2) = 0.0;
+}
+// The same for entry e of an (entry, 3) history view (the pair history of a neighbour list).
+template <class H>
+KOKKOS_INLINE_FUNCTION bool history_live(const H& h, int e) {
+  return h(e, 0) != 0.0 || h(e, 1) != 0.0 || h(e, 2) != 0.0;
+}
+template <class H>
+KOKKOS_INLINE_FUNCTION void forget_history(const H& h, int e) {
+  if (history_live(h, e)) h(e, 0) = h(e, 1) = h(e, 2) = 0.0;
 }
 
 }  // namespace sievelab

@@ -35,6 +35,17 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
                      TEST_PREFIX blocks.
                      TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
                      PROPERTIES LABELS "dem;blocks" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=1)
+# The list, history and many-particle tests once more with the other layout of the neighbour list than the
+# backend's default (padded on the host, compressed on GPUs; SimOptions::compressed_list).
+if(SIEVELAB_GPU_BUILD)
+  set(SIEVELAB_OTHER_LIST_LAYOUT compressed)
+else()
+  set(SIEVELAB_OTHER_LIST_LAYOUT padded)
+endif()
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_layout
+                     TEST_PREFIX ${SIEVELAB_OTHER_LIST_LAYOUT}.
+                     TEST_FILTER "NeighborList.*:Friction.*:Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:BatchedScenes.*:WallRows.*"
+                     PROPERTIES LABELS "dem;layout" ENVIRONMENT SIEVELAB_TEST_LIST_LAYOUT=${SIEVELAB_OTHER_LIST_LAYOUT})
 
 configure_file(common/source_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tests/common/source_paths.hpp @ONLY)
 set(SIEVELAB_TEST_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all] [profile]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all] [list=padded|compressed] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
                          "    (SimOptions::pair_blocks; -1, the default: the backend's choice)\n"
                          "  walls=all: the wall kernel visits every row, not only those near a wall\n"
                          "    (SimOptions::walls_visit_every_row; the same forces)\n"
+                         "  list=padded|compressed: the neighbour list's layout (SimOptions::compressed_list; default:\n"
+                         "    the backend's choice; the same forces)\n"
                          "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1;
   bool walls_all = false, profile = false;
+  int compressed_list = -1;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
@@ -45,8 +48,9 @@ int main(int argc, char** argv) {
     else if (arg == "pairblocks=-1" || arg == "pairblocks=0" || arg == "pairblocks=1") pair_blocks = std::stoi(arg.substr(11));
     else if (arg == "walls=all") walls_all = true;
     else if (arg == "profile") profile = true;
+    else if (arg == "list=padded" || arg == "list=compressed") compressed_list = arg == "list=compressed";
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all, profile)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all, list=padded|compressed, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
   opt.pair_min_blocks = min_blocks;
   opt.pair_blocks = pair_blocks;
   opt.walls_visit_every_row = walls_all;
+  opt.compressed_list = compressed_list;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -102,7 +107,9 @@ int main(int argc, char** argv) {
   j["particle_steps_per_s_last_quarter"] = n * static_cast<double>(steps - first) / tail;
   j["neighbor_rebuilds"] = sim.rebuilds();
   j["neighbor_rebuilds_last_quarter"] = sim.rebuilds() - rebuilds_mid;
-  j["neighbor_capacity"] = sim.neighbors().capacity;
+  j["neighbor_capacity"] = sim.neighbors().capacity;  // padded: slots per row; compressed: the widest row
+  j["neighbor_list_layout"] = sim.neighbors().compressed ? "compressed" : "padded";
+  j["neighbor_entries_per_particle"] = static_cast<double>(sim.neighbors().entries()) / n;
   j["pair_block_rows_last"] = sim.pair_block_rows();  // 0: the last list's pair forces went through scatter views
   j["force_evaluations_in_blocks"] = sim.force_evaluations_in_blocks();
   j["walls_visit_every_row"] = walls_all;

@@ -144,10 +144,7 @@ SuperellipseDem2D::SuperellipseDem2D(const Dem2DSetup& setup, const std::vector<
   Kokkos::deep_copy(radius_, hr);
   Kokkos::deep_copy(shape_, hs);
   Kokkos::deep_copy(tag_, htag);
-  list_.capacity = 8;
-  list_.neigh = View<int**>("se_neigh", np_, list_.capacity);
-  list_.nnum = IntView("se_nnum", np_);
-  list_.hist = HistoryView("se_hist", np_, list_.capacity);
+  list_.make_empty(np_, kDefaultListLayout);
   rebuild_neighbors();
   evaluate_forces();
 }
@@ -181,14 +178,8 @@ void SuperellipseDem2D::rebuild_neighbors() {
   View<const int*> count = sorted.cell_count;
   NeighborList fresh;
   fresh.capacity = list_.capacity;
-  for (;;) {
-    fresh.neigh = View<int**>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_neigh"), np_, fresh.capacity);
-    fresh.nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_nnum"), np_);
-    const int need = build_half_list(grid, box_, x_, radius_, scene_, np_, skin_, start, count, fresh);
-    if (need <= fresh.capacity) break;
-    fresh.capacity = need + need / 4 + 1;
-  }
-  fresh.hist = HistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "se_hist"), np_, fresh.capacity);
+  fresh.compressed = list_.compressed;
+  build_half_list(HalfListSearch{grid, box_, x_, radius_, scene_, skin_, start, count, {}, {}}, np_, fresh);
   remap_history(list_, perm, fresh, np_);
   list_ = fresh;
   if (static_cast<int>(x_build_.extent(0)) != np_)
@@ -204,7 +195,7 @@ void SuperellipseDem2D::compute_forces(double history_dt) {
     torque_scatter_.reset_except(torque_);
   }
   const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
-  PairForce2DKernel pk{pv, list_.neigh, list_.nnum, list_.hist, models_, setup_.material, history_dt,
+  PairForce2DKernel pk{pv, list_, models_, setup_.material, history_dt,
                        force_scatter_, torque_scatter_};
   const PairStats ps = setup_.method == ContactMethod::table ? launch_pairs<TagTable>(pk, np_)
                                                               : launch_pairs<TagExact>(pk, np_);
@@ -231,7 +222,7 @@ void SuperellipseDem2D::evaluate_forces() {
   Kokkos::deep_copy(force_, 0.0);
   Kokkos::deep_copy(torque_, 0.0);
   // Evaluating must not advance or reset the history: keep a copy and put it back.
-  HistoryView hist_copy("se_hist_copy", list_.hist.extent(0), list_.hist.extent(1));
+  PairHistoryView hist_copy("se_hist_copy", list_.hist.extent(0));
   Kokkos::deep_copy(hist_copy, list_.hist);
   View<double* [kWalls2D]> wall_copy("se_wall_hist_copy", np_);
   Kokkos::deep_copy(wall_copy, wall_hist_);
@@ -291,7 +282,7 @@ std::vector<std::array<double, 3>> SuperellipseDem2D::forces() const {
 std::vector<int> SuperellipseDem2D::contact_counts(bool exact_geometry) const {
   IntView count("se_contact_count", np_);
   const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
-  ContactCount2DKernel ck{pv, list_.neigh, list_.nnum, list_.hist, models_, count};
+  ContactCount2DKernel ck{pv, list_, models_, count};
   const int failures = setup_.method == ContactMethod::table && !exact_geometry ? launch_counts<TagTable>(ck, np_)
                                                                                  : launch_counts<TagExact>(ck, np_);
   if (failures > 0)

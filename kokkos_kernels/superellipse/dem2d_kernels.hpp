@@ -15,6 +15,7 @@
 
 #include "kokkos_kernels/superellipse/contact_force.hpp"
 #include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
+#include "kokkos_kernels/neighbor_list.hpp"
 #include "kokkos_kernels/types.hpp"
 
 namespace sievelab::superellipse {
@@ -100,9 +101,7 @@ KOKKOS_INLINE_FUNCTION OrientedBody body_of(const ParticleViews2D& p, const Part
 struct PairForce2DKernel {
   using value_type = PairStats;
   ParticleViews2D p;
-  View<int**> neigh;
-  IntView nnum;
-  HistoryView hist;
+  NeighborList list;  // the half list; its history per entry (components 0, 1: normal; 2: ξ)
   PairModels models;
   PairMaterial material;
   double dt;
@@ -115,31 +114,32 @@ struct PairForce2DKernel {
     const ParticleState2D si = load_state(p, models, i);
     const int ti = p.shape(i);
     const OrientedBody bi = body_of(p, si, i);
-    for (int s = 0; s < nnum(i); ++s) {
-      const int j = neigh(i, s);
+    for (int s = 0; s < list.nnum(i); ++s) {
+      const int e = list.entry(i, s);
+      const int j = list.neigh(e);
       const int tj = p.shape(j);
       const ParticleState2D sj = load_state(p, models, j);
       const Vec2 d = sj.position - si.position;
       const double reach = models.radius[ti] + models.radius[tj];
       if (dot(d, d) >= reach * reach) {  // circumscribed circles apart: no contact, the history ends
-        hist(i, s, 2) = 0.0;
+        list.hist(e, 2) = 0.0;
         continue;
       }
-      const Vec2 n_old{hist(i, s, 0), hist(i, s, 1)};
+      const Vec2 n_old{list.hist(e, 0), list.hist(e, 1)};
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
           has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
       const ContactGeometry g = pair_geometry(tag, models, ti, tj, bi, body_of(p, sj, j), has_warm, warm);
       if (!g.ok()) {
         stats.failures += 1;
-        hist(i, s, 2) = 0.0;
+        list.hist(e, 2) = 0.0;
         continue;
       }
-      double xi_t = has_warm ? hist(i, s, 2) * odd_sign(n_old) : 0.0;
+      double xi_t = has_warm ? list.hist(e, 2) * odd_sign(n_old) : 0.0;
       const ContactForce2D c = contact_force(si, sj, g, material, models.constants[ti + tj], dt, xi_t);
-      hist(i, s, 0) = g.normal.x;
-      hist(i, s, 1) = g.normal.y;
-      hist(i, s, 2) = xi_t * odd_sign(g.normal);
+      list.hist(e, 0) = g.normal.x;
+      list.hist(e, 1) = g.normal.y;
+      list.hist(e, 2) = xi_t * odd_sign(g.normal);
       if (!(g.depth > 0.0)) continue;
       const double ratio = g.depth / reach;  // reach = (D_i + D_j) / 2
       if (ratio > stats.max_depth_ratio) stats.max_depth_ratio = ratio;
@@ -158,9 +158,7 @@ struct PairForce2DKernel {
 struct ContactCount2DKernel {
   using value_type = int;  // contacts without a converged geometry
   ParticleViews2D p;
-  View<int**> neigh;
-  IntView nnum;
-  HistoryView hist;
+  NeighborList list;  // the half list; its history per entry (components 0, 1: normal; 2: ξ)
   PairModels models;
   IntView count;
 
@@ -168,14 +166,15 @@ struct ContactCount2DKernel {
   KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int i, int& failures) const {
     const ParticleState2D si = load_state(p, models, i);
     const int ti = p.shape(i);
-    for (int s = 0; s < nnum(i); ++s) {
-      const int j = neigh(i, s);
+    for (int s = 0; s < list.nnum(i); ++s) {
+      const int e = list.entry(i, s);
+      const int j = list.neigh(e);
       const int tj = p.shape(j);
       const ParticleState2D sj = load_state(p, models, j);
       const Vec2 d = sj.position - si.position;
       const double reach = models.radius[ti] + models.radius[tj];
       if (dot(d, d) >= reach * reach) continue;
-      const Vec2 n_old{hist(i, s, 0), hist(i, s, 1)};
+      const Vec2 n_old{list.hist(e, 0), list.hist(e, 1)};
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
           has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;

@@ -24,6 +24,12 @@ inline SimOptions test_options() {
   const char* b = std::getenv("SIEVELAB_TEST_PAIR_BLOCKS");
   if (b && std::strcmp(b, "1") == 0) o.pair_blocks = 1;
   else if (b && std::strcmp(b, "0") != 0) throw std::runtime_error("SIEVELAB_TEST_PAIR_BLOCKS must be 0 or 1");
+  // SIEVELAB_TEST_LIST_LAYOUT=padded|compressed: the neighbour list's layout instead of the backend's choice
+  // (SimOptions::compressed_list; tests/CMakeLists.txt runs the list and many-particle tests with the other one)
+  const char* l = std::getenv("SIEVELAB_TEST_LIST_LAYOUT");
+  if (l && std::strcmp(l, "padded") == 0) o.compressed_list = 0;
+  else if (l && std::strcmp(l, "compressed") == 0) o.compressed_list = 1;
+  else if (l) throw std::runtime_error("SIEVELAB_TEST_LIST_LAYOUT must be padded or compressed");
   return o;
 }
 

@@ -77,7 +77,7 @@ SceneARun alone(long steps) {
 // `projectile`, C also gets a sphere shot into its bed at 300 m/s (2 mm a step), which C cannot survive:
 // the overlap limit trips a few steps later.
 SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join = 1.0, bool projectile = false,
-                  bool retire = true) {
+                  bool retire = true, int compressed_list = -2) {
   SystemSpec world = one_scene(1e-4, 0, 0);  // box and materials; particles and walls replaced below
   world.particles.clear();
   world.walls.clear();
@@ -96,6 +96,7 @@ SceneARun batched(long steps, int keep_spare_buffers = -1, double rebuild_join =
   opt.keep_spare_buffers = keep_spare_buffers;
   opt.rebuild_join = rebuild_join;
   opt.retire_failed_scenes = retire;
+  if (compressed_list > -2) opt.compressed_list = compressed_list;  // (−2: as test_options says)
   opt.warn = false;
   Simulation sim(world, opt);
   EXPECT_EQ(sim.scenes(), 3);
@@ -198,6 +199,22 @@ TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
   EXPECT_GT(kept.rebuilds, 5);
   bool same = false;
   const double worst = worst_difference(freed, kept, same);
+  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+}
+
+// The neighbour list compressed (the host's default) or padded (the GPU's): the same run bit for bit on
+// Serial, through full and partial rebuilds (a partial one merges the rebuilt rows into a compressed list,
+// and writes them in place in a padded one), particles added and a sink.
+TEST(BatchedScenes, ListLayoutsChangeNothing) {
+  if (!test::is_serial()) GTEST_SKIP() << "bit for bit only on Serial (fixed summation order)";
+  const long steps = 6000;
+  const SceneARun padded = batched(steps, -1, 1.0, false, true, 0), compressed = batched(steps, -1, 1.0, false, true, 1);
+  ASSERT_EQ(padded.scene_a.x.size(), compressed.scene_a.x.size());
+  EXPECT_EQ(padded.rebuilds, compressed.rebuilds);
+  EXPECT_GT(compressed.partial, 0);
+  EXPECT_GT(compressed.rebuilds, 5);
+  bool same = false;
+  const double worst = worst_difference(padded, compressed, same);
   EXPECT_TRUE(same) << "worst position difference " << worst << " m";
 }
 

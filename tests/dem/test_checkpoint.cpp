@@ -20,14 +20,12 @@ using PairHistory = std::map<std::pair<int, int>, std::array<double, 3>>;
 // Tangential history of every listed pair, keyed by the tags (lower first, sign as stored for i < j).
 PairHistory pair_history(const Simulation& sim) {
   const auto tags = sim.permutation_tags();
-  auto neigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().neigh);
-  auto nnum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().nnum);
-  auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().hist);
+  const HostListRows list = host_rows(sim.neighbors(), sim.size());
   PairHistory out;
   for (int i = 0; i < sim.size(); ++i)
-    for (int s = 0; s < nnum(i); ++s) {
-      const int j = neigh(i, s);
-      std::array<double, 3> h{hist(i, s, 0), hist(i, s, 1), hist(i, s, 2)};
+    for (int e = list.start[i]; e < list.start[i + 1]; ++e) {
+      const int j = list.partner[e];
+      std::array<double, 3> h = list.xi[e];
       int a = tags[i], b = tags[j];
       if (a > b) {
         std::swap(a, b);

@@ -35,12 +35,11 @@ PairSet brute_force(const HostSnapshot& h, const Box& box, double skin) {
 
 PairSet from_list(const Simulation& sim) {
   const auto tags = sim.permutation_tags();
-  auto neigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().neigh);
-  auto nnum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().nnum);
+  const HostListRows list = host_rows(sim.neighbors(), sim.size());
   PairSet out;
   for (int i = 0; i < sim.size(); ++i)
-    for (int s = 0; s < nnum(i); ++s) {
-      const int a = tags[i], b = tags[neigh(i, s)];
+    for (int e = list.start[i]; e < list.start[i + 1]; ++e) {
+      const int a = tags[i], b = tags[list.partner[e]];
       out.insert({std::min(a, b), std::max(a, b)});
     }
   return out;
@@ -63,21 +62,28 @@ void check(double ratio, int n, std::array<bool, 3> periodic) {
     q.v = {vel(rng), vel(rng), vel(rng)};
     s.add_particle(q);
   }
-  SimOptions o = test_options();
-  o.max_overlap_ratio = 1e9;  // random placement overlaps; only the list is under test
-  o.dt = 1e-7;
-  Simulation sim(s, o);
-  PairSet ref = brute_force(sim.snapshot(), sim.box(), sim.skin());
-  EXPECT_GT(ref.size(), static_cast<size_t>(n / 10));  // a meaningful number of pairs
-  EXPECT_EQ(from_list(sim), ref);
-  // move every particle by a random displacement (more than skin/2 for most), rebuild, compare again
-  sim.step(1);
-  SystemSpec moved = s;
+  SystemSpec moved = s;  // every particle moved by a random displacement (more than skin/2 for most)
   std::uniform_real_distribution<double> jump(-2e-3, 2e-3);
   for (auto& q : moved.particles)
     for (int a = 0; a < 3; ++a) q.x[a] += jump(rng);
-  Simulation sim2(moved, o);
-  EXPECT_EQ(from_list(sim2), brute_force(sim2.snapshot(), sim2.box(), sim2.skin()));
+  // both layouts of the list (neighbor_list.hpp): the same pairs, each row's partners in the same order
+  std::vector<int> partners[2];
+  for (const int compressed : {0, 1}) {
+    SimOptions o = test_options();
+    o.max_overlap_ratio = 1e9;  // random placement overlaps; only the list is under test
+    o.dt = 1e-7;
+    o.compressed_list = compressed;
+    Simulation sim(s, o);
+    EXPECT_EQ(sim.neighbors().compressed, compressed == 1);
+    PairSet ref = brute_force(sim.snapshot(), sim.box(), sim.skin());
+    EXPECT_GT(ref.size(), static_cast<size_t>(n / 10));  // a meaningful number of pairs
+    EXPECT_EQ(from_list(sim), ref);
+    sim.step(1);
+    Simulation sim2(moved, o);
+    EXPECT_EQ(from_list(sim2), brute_force(sim2.snapshot(), sim2.box(), sim2.skin()));
+    partners[compressed] = host_rows(sim2.neighbors(), sim2.size()).partner;
+  }
+  EXPECT_EQ(partners[0], partners[1]);
 }
 }  // namespace
 
@@ -85,87 +91,91 @@ TEST(NeighborList, EqualsBruteForcePolydisperse1to4Periodic) { check(4, 1500, {t
 TEST(NeighborList, EqualsBruteForcePolydisperse1to20Periodic) { check(20, 1500, {true, true, true}); }
 TEST(NeighborList, EqualsBruteForceOpenBox) { check(4, 800, {false, false, false}); }
 
-// The packed history a host rebuild keeps (kokkos_kernels/contact_history.hpp) carries the same ξ as the padded
-// list it came from: a random list (half of the slots live, some with ξ exactly zero), a random permutation of
-// the rows, and a new list that holds the old pairs in either order plus new ones; both remaps must agree bit for
-// bit, slot by slot (a pair found under its partner's row comes back negated, a new pair as zero).
-TEST(NeighborList, PackedHistoryRemapsAsThePaddedList) {
-  const int n = 400, cap = 10;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  NeighborList old;
-  old.capacity = cap;
-  old.fit(n);
-  auto on = Kokkos::create_mirror_view(old.neigh);
-  auto onum = Kokkos::create_mirror_view(old.nnum);
-  auto oh = Kokkos::create_mirror_view(old.hist);
-  std::vector<std::set<int>> partners(n);
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    for (int t = 0; t < cap; ++t) {
-      const int j = i + 1 + static_cast<int>(rng() % 40);
-      if (j >= n || partners[i].count(j)) continue;
-      partners[i].insert(j);
-      on(i, c) = j;
-      const int kind = static_cast<int>(rng() % 3);  // live, exactly zero, live
-      for (int d = 0; d < 3; ++d) oh(i, c, d) = kind == 1 ? 0.0 : U(rng);
-      ++c;
-    }
-    onum(i) = c;
-  }
-  Kokkos::deep_copy(old.neigh, on);
-  Kokkos::deep_copy(old.nnum, onum);
-  Kokkos::deep_copy(old.hist, oh);
-
-  std::vector<int> perm_h(n);  // new row -> old row
-  for (int k = 0; k < n; ++k) perm_h[k] = k;
-  std::shuffle(perm_h.begin(), perm_h.end(), rng);
-  std::vector<int> new_of_old(n);
-  for (int k = 0; k < n; ++k) new_of_old[perm_h[k]] = k;
-  View<SortIndex*> perm("perm", n);
-  auto hp = Kokkos::create_mirror_view(perm);
-  for (int k = 0; k < n; ++k) hp(k) = static_cast<SortIndex>(perm_h[k]);
-  Kokkos::deep_copy(perm, hp);
-
-  // The new list: every old pair (in the new rows, under either partner) and some new pairs.
-  NeighborList fresh;
-  fresh.capacity = 2 * cap + 4;
-  fresh.fit(n);
-  auto nn = Kokkos::create_mirror_view(fresh.neigh);
-  auto nnum = Kokkos::create_mirror_view(fresh.nnum);
-  for (int k = 0; k < n; ++k) nnum(k) = 0;
-  for (int io = 0; io < n; ++io)
-    for (int jo : partners[io]) {
-      int a = new_of_old[io], b = new_of_old[jo];
-      if (rng() % 2) std::swap(a, b);
-      nn(a, nnum(a)++) = b;
-    }
-  for (int k = 0; k < n; ++k)
-    if (nnum(k) < fresh.capacity) nn(k, nnum(k)++) = (k + 1 + static_cast<int>(rng() % (n - 1))) % n;  // mostly new
-  Kokkos::deep_copy(fresh.neigh, nn);
-  Kokkos::deep_copy(fresh.nnum, nnum);
-
-  View<const SortIndex*> perm_c = perm;
-  remap_history(old, perm_c, fresh, n);
-  const auto padded = Kokkos::create_mirror(fresh.hist);  // a copy (a mirror view would be the same array here)
-  Kokkos::deep_copy(padded, fresh.hist);
-  const PackedHistory packed = pack_history(old, n);
-  Kokkos::deep_copy(fresh.hist, -7.0);  // every slot must be written again
-  remap_history(packed, perm_c, fresh, n);
-  const auto from_packed = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fresh.hist);
-
-  long live = 0, checked = 0, negated = 0;
-  for (int k = 0; k < n; ++k)
-    for (int s = 0; s < nnum(k); ++s)
-      for (int d = 0; d < 3; ++d) {
-        const double a = padded(k, s, d);
-        ASSERT_EQ(from_packed(k, s, d), padded(k, s, d)) << "row " << k << " slot " << s;
-        ++checked;
-        live += a != 0.0;
-        const int io = perm_h[k], jo = perm_h[nn(k, s)];
-        negated += d == 0 && a != 0.0 && io > jo;  // found under the partner's row
+// The packed history a host rebuild keeps (kokkos_kernels/contact_history.hpp) carries the same ξ as the list
+// it came from, in either layout: a random list (half of the slots live, some with ξ exactly zero), a random
+// permutation of the rows, and a new list that holds the old pairs in either order plus new ones; both remaps
+// must agree bit for bit, entry by entry (a pair found under its partner's row comes back negated, a new pair
+// as zero).
+TEST(NeighborList, PackedHistoryRemapsAsTheList) {
+  for (const bool compressed : {false, true}) {
+    const int n = 400, cap = 10;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    HostListRows oh;
+    oh.start.push_back(0);
+    std::vector<std::set<int>> partners(n);
+    for (int i = 0; i < n; ++i) {
+      for (int t = 0; t < cap; ++t) {
+        const int j = i + 1 + static_cast<int>(rng() % 40);
+        if (j >= n || partners[i].count(j)) continue;
+        partners[i].insert(j);
+        oh.partner.push_back(j);
+        const int kind = static_cast<int>(rng() % 3);  // live, exactly zero, live
+        std::array<double, 3> xi{};
+        for (int d = 0; d < 3; ++d) xi[d] = kind == 1 ? 0.0 : U(rng);
+        oh.xi.push_back(xi);
       }
-  EXPECT_GT(live, 1000);    // the comparison is not of zeros only
-  EXPECT_GT(negated, 100);  // and covers pairs stored under the partner
-  EXPECT_GT(checked, 3 * n * cap / 2);
+      oh.start.push_back(static_cast<int>(oh.partner.size()));
+    }
+    NeighborList like;
+    like.compressed = compressed;
+    like.capacity = cap;
+    const NeighborList old = device_list(oh, like);
+    ASSERT_EQ(old.compressed, compressed);
+
+    std::vector<int> perm_h(n);  // new row -> old row
+    for (int k = 0; k < n; ++k) perm_h[k] = k;
+    std::shuffle(perm_h.begin(), perm_h.end(), rng);
+    std::vector<int> new_of_old(n);
+    for (int k = 0; k < n; ++k) new_of_old[perm_h[k]] = k;
+    View<SortIndex*> perm("perm", n);
+    auto hp = Kokkos::create_mirror_view(perm);
+    for (int k = 0; k < n; ++k) hp(k) = static_cast<SortIndex>(perm_h[k]);
+    Kokkos::deep_copy(perm, hp);
+
+    // The new list: every old pair (in the new rows, under either partner) and some new pairs.
+    const int wide = 2 * cap + 4;
+    std::vector<std::vector<int>> rows(n);
+    for (int io = 0; io < n; ++io)
+      for (int jo : partners[io]) {
+        int a = new_of_old[io], b = new_of_old[jo];
+        if (rng() % 2) std::swap(a, b);
+        rows[a].push_back(b);
+      }
+    for (int k = 0; k < n; ++k)
+      if (static_cast<int>(rows[k].size()) < wide) rows[k].push_back((k + 1 + static_cast<int>(rng() % (n - 1))) % n);
+    HostListRows nh;
+    nh.start.push_back(0);
+    for (int k = 0; k < n; ++k) {
+      for (const int j : rows[k]) nh.partner.push_back(j);
+      nh.start.push_back(static_cast<int>(nh.partner.size()));
+    }
+    nh.xi.assign(nh.partner.size(), {0.0, 0.0, 0.0});
+    like.capacity = wide;
+    const NeighborList fresh = device_list(nh, like);
+
+    View<const SortIndex*> perm_c = perm;
+    remap_history(old, perm_c, fresh, n);
+    const HostListRows from_list = host_rows(fresh, n);
+    const PackedHistory packed = pack_history(old, n);
+    Kokkos::deep_copy(fresh.hist, -7.0);  // every entry must be written again
+    remap_history(packed, perm_c, fresh, n);
+    const HostListRows from_packed = host_rows(fresh, n);
+
+    ASSERT_EQ(from_list.partner, nh.partner);
+    long live = 0, checked = 0, negated = 0;
+    for (int k = 0; k < n; ++k)
+      for (int e = nh.start[k]; e < nh.start[k + 1]; ++e)
+        for (int d = 0; d < 3; ++d) {
+          const double a = from_list.xi[e][d];
+          ASSERT_EQ(from_packed.xi[e][d], a) << "row " << k << " entry " << e;
+          ++checked;
+          live += a != 0.0;
+          const int io = perm_h[k], jo = perm_h[nh.partner[e]];
+          negated += d == 0 && a != 0.0 && io > jo;  // found under the partner's row
+        }
+    EXPECT_GT(live, 1000);    // the comparison is not of zeros only
+    EXPECT_GT(negated, 100);  // and covers pairs stored under the partner
+    EXPECT_GT(checked, 3 * n * cap / 2);
+  }
 }

@@ -71,8 +71,7 @@ void expect_disjoint_blocks(const Simulation& sim) {
   ASSERT_GT(block, 0) << "the list should allow blocks";
   const int n = sim.size(), blocks = (n + block - 1) / block;
   ASSERT_GE(blocks, 4) << "at least two blocks of each color, or the check below is empty";
-  auto neigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().neigh);
-  auto nnum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.neighbors().nnum);
+  const HostListRows list = host_rows(sim.neighbors(), n);
   // owner[color][row]: the block of that color that writes the row (-1: none yet)
   std::vector<std::vector<int>> owner(2, std::vector<int>(n, -1));
   long pairs = 0, conflicts = 0;
@@ -84,8 +83,8 @@ void expect_disjoint_blocks(const Simulation& sim) {
       o = b;
     };
     claim(i);
-    for (int s = 0; s < nnum(i); ++s) {
-      claim(neigh(i, s));
+    for (int e = list.start[i]; e < list.start[i + 1]; ++e) {
+      claim(list.partner[e]);
       ++pairs;
     }
   }
