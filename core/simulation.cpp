@@ -557,7 +557,10 @@ bool Simulation::use_pair_blocks() {
   }
   if (!pair_blocks_planned_) {
     const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
-    pair_blocks_ = plan_pair_blocks(max_pair_span(list_, np_), np_, per_color);
+    const int span = max_pair_span(list_, np_);
+    pair_blocks_ = opt_.pair_block_split > 0 ? split_pair_blocks(span, np_, opt_.pair_block_split)
+                                             : plan_pair_blocks(span, np_, per_color, 1);
+    if (pair_blocks_.blocks_of_color(pair_blocks_.colors - 1) < 1) pair_blocks_ = PairBlocks{};
     pair_blocks_planned_ = true;
   }
   return pair_blocks_.blocks > 0;

@@ -55,6 +55,13 @@ struct SimOptions {
   // thread and color; 1: wherever the list gives at least 2 blocks per color (also on Serial, for tests);
   // 0: never. Ignored on GPUs (atomics there).
   int pair_blocks = -1;
+  // The blocks' cut (pair_blocks.hpp): k, for blocks of span/k rows in k + 1 colors; 0: k = 1, two colors,
+  // where that gives every color enough blocks (else the scatter views). A finer cut lets a list with few
+  // blocks run without the per-thread force copies (their 48·threads bytes per particle); on this 2-core VM
+  // it is slower than the copies: the settled 10k bed, OpenMP-2, k = 4: 12.9–15.4 against 12.9–16.6 M
+  // particle-steps/s, median 13.0 against 16.3, for 96 bytes per particle less (5 runs each, interleaved,
+  // 2026-12-20: bench_settle 10000 30000 blocksplit=4 against pairblocks=0).
+  int pair_block_split = 0;
   // The wall kernel visits only the rows that may touch a wall before their next rebuild (find_wall_rows,
   // walls.hpp); true: every row, as it did before (for tests and benchmarks; the forces are the same).
   bool walls_visit_every_row = false;
@@ -175,6 +182,7 @@ class Simulation {
   // Rows per block of the current list's pair forces when they run in blocks (SimOptions::pair_blocks),
   // 0 when they go through the scatter views, −1 before the first force evaluation on this list.
   int pair_block_rows() const { return pair_blocks_planned_ ? (pair_blocks_.blocks > 0 ? pair_blocks_.block : 0) : -1; }
+  int pair_block_colors() const { return pair_blocks_.colors; }  // (blocks b and b' run together if b ≡ b' mod this)
   long force_evaluations_in_blocks() const { return block_evaluations_; }  // since construction
   // Rows the wall kernel visits for the current lists (−1 before the first force evaluation on them).
   int wall_rows() const { return wall_rows_valid_ ? nwall_rows_ : -1; }

@@ -3,10 +3,14 @@
 //
 // The half list holds each pair under its lower row (j > i, neighbor_list.hpp), and the rows are sorted by
 // cell, so j − i stays below about two layers of cells (the cell index runs x fastest, then y, then z; pairs
-// across a periodic x or y face are within one layer). Cut the rows into blocks of B > max(j − i)
-// consecutive rows: a block's rows and their partners then lie in the block itself and the next one. The
-// even blocks run in parallel, then the odd ones; no two threads ever write the same row, so the kernel adds
-// straight into the force arrays (PairForceKernelT<Real, true>).
+// across a periodic x or y face are within one layer). Cut the rows into blocks of B consecutive rows with
+// k·B > max(j − i): a block's rows and their partners then lie in the block itself and the k next ones. With
+// k + 1 colors (block b has color b mod (k + 1)), the blocks of one color run in parallel, one color after
+// the other; no two threads ever write the same row, so the kernel adds straight into the force arrays
+// (PairForceKernelT<Real, true>). k = 1 gives two colors of blocks one span long; a list with few blocks
+// (a settled bed of 10 000 spheres has a span of two layers of cells: 5 blocks a color, which two threads
+// share 3 : 2) has enough with a larger k (k = 4: 8 a color), at the cost of more launches and of each
+// color's rows lying farther apart (SimOptions::pair_block_split says what that cost here).
 //
 // Against the duplicated ScatterView of OpenMP this saves, every step, the reset and the reduction of one
 // copy of the force and torque arrays per thread (O(threads · N) memory traffic, and the copies' memory;
@@ -37,21 +41,32 @@ inline int max_pair_span(const NeighborList& list, int np) {
   return span > 0 ? span : 0;  // (the reduction's identity when np = 0)
 }
 
-// How the rows are cut: `block` rows per block, `blocks` blocks in all (0: the list does not allow it).
+// How the rows are cut: `block` rows per block, `blocks` blocks in all (0: the list does not allow it), in
+// `colors` colors (block b has color b mod colors).
 struct PairBlocks {
   int block = 0;
   int blocks = 0;
-  int blocks_of_color(int color) const { return (blocks - color + 1) / 2; }
+  int colors = 2;
+  int blocks_of_color(int color) const { return (blocks - color + colors - 1) / colors; }
 };
 
-// Blocks of span + 1 rows, kept only if each color has at least `min_per_color` blocks (enough to keep the
-// threads busy).
-inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color) {
+// The fewest colors (k + 1, k ≤ max_split; blocks of ⌈(span + 1)/k⌉ rows) for which every color has at
+// least `min_per_color` blocks (enough to keep the threads busy); none (blocks = 0) if no k gives that.
+// The cut for a given k: blocks of ⌈(span + 1)/k⌉ rows (k·block > span), k + 1 colors.
+inline PairBlocks split_pair_blocks(int span, int np, int k) {
   PairBlocks p;
-  p.block = span + 1;
+  p.colors = k + 1;
+  p.block = (span + k) / k;
   p.blocks = np > 0 ? (np + p.block - 1) / p.block : 0;
-  if (p.blocks_of_color(1) < min_per_color) p.blocks = 0;
   return p;
+}
+
+inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color, int max_split = 8) {
+  for (int k = 1; k <= max_split && np > 0; ++k) {
+    const PairBlocks p = split_pair_blocks(span, np, k);
+    if (p.blocks_of_color(p.colors - 1) >= min_per_color) return p;
+  }
+  return PairBlocks{};
 }
 
 // Runs the rows of the blocks of one color: block 2 b + color for b in [0, blocks_of_color).
@@ -59,29 +74,31 @@ template <class Kernel>
 struct BlockRowsOfColor {
   using value_type = double;
   Kernel k;
-  int block, color, np;
+  int block, color, colors, np;
   template <class Tag>
   KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int b, double& m) const {
-    const int begin = (2 * b + color) * block;
+    const int begin = (colors * b + color) * block;
     const int end = begin + block < np ? begin + block : np;
     for (int i = begin; i < end; ++i) k(tag, i, m);
   }
 };
 
-// The two launches (even blocks, then odd blocks) of `kernel` with tag T; returns the largest reduced value.
+// One launch per color of `kernel` with tag T; returns the largest reduced value.
 // A static schedule: each thread gets a contiguous run of blocks, about the rows it has in the kick-drift's
 // static split, so the rows it integrates stay in its cache (on this 2-core VM the step is bound by memory
 // traffic; scene settle at 40k, OpenMP-2: 53 against 47–51 M particle-steps/s with a dynamic schedule,
 // 2026-12-20; the settled 10k bed, whose contacts are everywhere, the same).
 template <class T, class Kernel>
 double run_pair_blocks(const char* name, const Kernel& kernel, const PairBlocks& p, int np) {
-  double m[2] = {0.0, 0.0};
-  for (int color = 0; color < 2; ++color)
+  double r = 0.0;  // (an empty color reduces to the lowest double)
+  for (int color = 0; color < p.colors; ++color) {
+    double m = 0.0;
     Kokkos::parallel_reduce(
         name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Static>>(0, p.blocks_of_color(color)),
-        BlockRowsOfColor<Kernel>{kernel, p.block, color, np}, Kokkos::Max<double>(m[color]));
-  const double r = m[0] > m[1] ? m[0] : m[1];
-  return r > 0.0 ? r : 0.0;  // (an empty color reduces to the lowest double)
+        BlockRowsOfColor<Kernel>{kernel, p.block, color, p.colors, np}, Kokkos::Max<double>(m));
+    if (m > r) r = m;
+  }
+  return r;
 }
 
 }  // namespace sievelab

@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [walls=all] [list=padded|compressed] [profile]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
                          "  minblocks=2|4: CUDA launch bounds on the pair kernel (SimOptions::pair_min_blocks)\n"
                          "  pairblocks=-1|0|1: host pair forces in blocks of rows or through per-thread copies\n"
                          "    (SimOptions::pair_blocks; -1, the default: the backend's choice)\n"
+                         "  blocksplit=K: those blocks span/K rows long, in K + 1 colors (SimOptions::pair_block_split)\n"
                          "  walls=all: the wall kernel visits every row, not only those near a wall\n"
                          "    (SimOptions::walls_visit_every_row; the same forces)\n"
                          "  list=padded|compressed: the neighbour list's layout (SimOptions::compressed_list; default:\n"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   const int n = std::atoi(argv[1]);
   const long steps = std::atol(argv[2]);
   bool dense = false, mixed = false;
-  int min_blocks = 0, pair_blocks = -1;
+  int min_blocks = 0, pair_blocks = -1, block_split = 0;
   bool walls_all = false, profile = false;
   int compressed_list = -1;
   for (int a = 3; a < argc; ++a) {
@@ -46,11 +47,13 @@ int main(int argc, char** argv) {
     else if (arg == "mixed") mixed = true;
     else if (arg == "minblocks=2" || arg == "minblocks=4") min_blocks = arg.back() - '0';
     else if (arg == "pairblocks=-1" || arg == "pairblocks=0" || arg == "pairblocks=1") pair_blocks = std::stoi(arg.substr(11));
+    else if (arg.rfind("blocksplit=", 0) == 0 && std::atoi(arg.c_str() + 11) >= 1 && std::atoi(arg.c_str() + 11) <= 64)
+      block_split = std::atoi(arg.c_str() + 11);
     else if (arg == "walls=all") walls_all = true;
     else if (arg == "profile") profile = true;
     else if (arg == "list=padded" || arg == "list=compressed") compressed_list = arg == "list=compressed";
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, walls=all, list=padded|compressed, profile)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
   opt.precision = mixed ? sievelab::Precision::Mixed : sievelab::Precision::Double;
   opt.pair_min_blocks = min_blocks;
   opt.pair_blocks = pair_blocks;
+  opt.pair_block_split = block_split;
   opt.walls_visit_every_row = walls_all;
   opt.compressed_list = compressed_list;
   sievelab::SettleParams sp;
@@ -97,6 +101,8 @@ int main(int argc, char** argv) {
   j["precision"] = mixed ? "mixed (FP32 pair forces)" : "FP64";
   j["pair_min_blocks"] = min_blocks;
   j["pair_blocks_option"] = pair_blocks;
+  j["pair_block_split_option"] = block_split;
+  j["pair_block_colors_last"] = sim.pair_block_colors();
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
   j["box_side_m"] = sp.side;
   j["steps"] = steps;

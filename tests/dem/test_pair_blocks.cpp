@@ -41,9 +41,10 @@ SystemSpec random_bed() {
   return s;
 }
 
-SimOptions options(int pair_blocks) {
+SimOptions options(int pair_blocks, int split = 0) {
   SimOptions o = test_options();
   o.pair_blocks = pair_blocks;
+  o.pair_block_split = split;
   o.max_overlap_ratio = 1e9;  // random placement overlaps
   o.dt = 1e-7;
   return o;
@@ -65,18 +66,18 @@ double relative_difference(const std::vector<std::array<double, 3>>& a, const st
 }
 
 // Counts the rows that two blocks of one color write (their own rows and their pairs' partners), by brute force
-// over the current list and the current plan.
-void expect_disjoint_blocks(const Simulation& sim) {
-  const int block = sim.pair_block_rows();
+// over the current list and a plan: the simulation's own, or the cut of its list for a given k (k + 1 colors).
+void expect_disjoint_blocks(const Simulation& sim, PairBlocks plan) {
+  const int block = plan.block, colors = plan.colors;
   ASSERT_GT(block, 0) << "the list should allow blocks";
   const int n = sim.size(), blocks = (n + block - 1) / block;
-  ASSERT_GE(blocks, 4) << "at least two blocks of each color, or the check below is empty";
+  ASSERT_GE(blocks, 2 * colors) << "at least two blocks of each color, or the check below is empty";
   const HostListRows list = host_rows(sim.neighbors(), n);
   // owner[color][row]: the block of that color that writes the row (-1: none yet)
-  std::vector<std::vector<int>> owner(2, std::vector<int>(n, -1));
+  std::vector<std::vector<int>> owner(colors, std::vector<int>(n, -1));
   long pairs = 0, conflicts = 0;
   for (int i = 0; i < n; ++i) {
-    const int b = i / block, color = b % 2;
+    const int b = i / block, color = b % colors;
     auto claim = [&](int row) {
       int& o = owner[color][row];
       if (o >= 0 && o != b) ++conflicts;
@@ -92,6 +93,13 @@ void expect_disjoint_blocks(const Simulation& sim) {
   EXPECT_EQ(conflicts, 0);
 }
 
+void expect_disjoint_blocks(const Simulation& sim) {
+  PairBlocks plan;
+  plan.block = sim.pair_block_rows();
+  plan.colors = sim.pair_block_colors();
+  expect_disjoint_blocks(sim, plan);
+}
+
 }  // namespace
 
 TEST(PairBlocks, BlocksOfOneColorWriteDisjointRows) {
@@ -102,15 +110,36 @@ TEST(PairBlocks, BlocksOfOneColorWriteDisjointRows) {
   sim.step(200);
   EXPECT_GT(sim.rebuilds(), 1);
   expect_disjoint_blocks(sim);
+  // and the finer cuts of more colors (blocks of span/k rows, k + 1 colors), on the same list
+  const int span = max_pair_span(sim.neighbors(), sim.size());
+  for (int k = 2; k <= 4; ++k) expect_disjoint_blocks(sim, split_pair_blocks(span, sim.size(), k));
 }
 
-TEST(PairBlocks, ForcesEqualTheScatterPathWithinRoundOff) {
+// The plan takes the fewest colors that give every color enough blocks.
+TEST(PairBlocks, PlanTakesTheFewestColorsThatKeepThreadsBusy) {
+  const PairBlocks two = plan_pair_blocks(999, 10000, 4);  // 10 blocks: 5 a color
+  EXPECT_EQ(two.colors, 2);
+  EXPECT_EQ(two.block, 1000);
+  const PairBlocks five = plan_pair_blocks(999, 10000, 8);  // k = 4: blocks of 250, 40 blocks, 8 a color
+  EXPECT_EQ(five.colors, 5);
+  EXPECT_EQ(five.block, 250);
+  EXPECT_EQ(five.blocks_of_color(4), 8);
+  EXPECT_EQ(plan_pair_blocks(999, 10000, 100).blocks, 0);  // no k up to 8 gives 100 a color
+  for (int k = 1; k <= 8; ++k) EXPECT_GT(k * split_pair_blocks(997, 5000, k).block, 997);
+}
+
+namespace {
+// (`split`: the blocks' cut, SimOptions::pair_block_split; 0: the plan's)
+void expect_forces_equal_the_scatter_path(int split) {
   const SystemSpec bed = random_bed();
-  Simulation a(bed, options(0)), b(bed, options(1));
+  Simulation a(bed, options(0)), b(bed, options(1, split));
   a.evaluate_forces();
   b.evaluate_forces();
   EXPECT_EQ(a.pair_block_rows(), 0);
   ASSERT_GT(b.pair_block_rows(), 0);
+  if (split > 0) {
+    EXPECT_EQ(b.pair_block_colors(), split + 1);
+  }
   HostSnapshot ha = a.snapshot(), hb = b.snapshot();
   ASSERT_EQ(ha.size(), hb.size());
   ASSERT_GT(largest(ha.force), 0.0);
@@ -135,3 +164,8 @@ TEST(PairBlocks, ForcesEqualTheScatterPathWithinRoundOff) {
   EXPECT_LT(relative_difference(ha.v, hb.v), mixed ? 1e-5 : 1e-9);
   EXPECT_LT(relative_difference(ha.force, hb.force), mixed ? 1e-4 : 1e-7);
 }
+}  // namespace
+
+TEST(PairBlocks, ForcesEqualTheScatterPathWithinRoundOff) { expect_forces_equal_the_scatter_path(0); }
+// four colors (k = 3): every row still run exactly once
+TEST(PairBlocks, FinerCutForcesEqualTheScatterPathWithinRoundOff) { expect_forces_equal_the_scatter_path(3); }
