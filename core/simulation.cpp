@@ -1011,7 +1011,8 @@ std::size_t Simulation::bytes_per_particle() const {
   const std::size_t entry = sizeof(int) + 3 * sizeof(double);  // partner + ξ
   const std::size_t list =
       list_.compressed
-          ? (np_ > 0 ? (static_cast<std::size_t>(list_.entries()) * entry + (np_ + 1) * sizeof(int)) / np_ : 0) + sizeof(int)
+          ? (np_ > 0 ? (static_cast<std::size_t>(list_.entries()) * entry + (np_ + 1) * sizeof(int)) / np_ : 0) +
+                (1 + kListAside) * sizeof(int)  // (counts, and the partners a build keeps aside)
           : static_cast<std::size_t>(list_.capacity) * entry + sizeof(int);
   // (the per-thread force copies of OpenMP, unless the pair forces of the current list run in blocks)
   const bool duplicated = kScatterDuplicated && !(pair_blocks_planned_ && pair_blocks_.blocks > 0);

@@ -27,11 +27,15 @@ enum class ListLayout : int { Padded = 0, Compressed = 1 };
 constexpr bool kHostMemory = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 constexpr ListLayout kDefaultListLayout = kHostMemory ? ListLayout::Compressed : ListLayout::Padded;
 
+// Compressed lists: partners a row keeps aside in the counting pass of a build (build_half_list).
+constexpr int kListAside = 4;
+
 struct NeighborList {
   IntView nnum;           // partners per row
   View<int*> offset;      // Compressed: row i's first entry (rows + 1 values); Padded: empty
   View<int*> neigh;       // partner of each entry
   PairHistoryView hist;   // ξ of each entry
+  View<int* [kListAside]> aside;  // Compressed: a build's first partners of each row (16 bytes a row)
   int capacity = 0;       // Padded: slots per row; Compressed: the widest row when last built
   int rows = 0;
   bool compressed = false;
@@ -49,7 +53,7 @@ struct NeighborList {
     const std::size_t need = static_cast<std::size_t>(n);
     const std::size_t slots = compressed ? 0 : need * static_cast<std::size_t>(capacity);
     const bool fits = (at_least ? nnum.extent(0) >= need : nnum.extent(0) == need) &&
-                      (compressed ? offset.extent(0) == nnum.extent(0) + 1
+                      (compressed ? offset.extent(0) == nnum.extent(0) + 1 && aside.extent(0) == nnum.extent(0)
                                   : neigh.extent(0) == nnum.extent(0) * static_cast<std::size_t>(capacity));
     if (fits) return;
     release();  // the old arrays go before the new ones come (their contents are rebuilt anyway)
@@ -57,6 +61,7 @@ struct NeighborList {
     nnum = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "nnum"), n);
     if (compressed) {
       offset = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh_offset"), n + 1);
+      aside = View<int* [kListAside]>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh_aside"), n);
     } else {
       neigh = View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "neigh"), slots);
       hist = PairHistoryView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "pair_hist"), slots);
@@ -68,6 +73,7 @@ struct NeighborList {
     offset = View<int*>();
     neigh = View<int*>();
     hist = PairHistoryView();
+    aside = View<int* [kListAside]>();
     rows = 0;
   }
   // An empty list of n rows (zero partners each).
@@ -350,18 +356,23 @@ inline void place_compressed_rows(NeighborList& list, int n) {
 
 // Builds the half list of entries 0 .. n−1 into `list` (its arrays fitted to n rows, at least n with
 // at_least; a list of the other layout keeps its layout). Padded: one pass, repeated with wider rows while
-// some row does not fit. Compressed: a pass that counts, the offsets, a pass that fills. The partners of a
-// row come in the same order either way. Sets list.capacity to at least the widest row.
+// some row does not fit. Compressed: a pass that counts (and keeps the first kListAside partners of each
+// row aside: most rows of a bed have no more), the offsets, a pass that fills (copying the rows that fitted
+// aside, searching the others again). The partners of a row come in the same order either way. Sets
+// list.capacity to at least the widest row.
 inline void build_half_list(const HalfListSearch& search, int n, NeighborList& list, bool at_least = false) {
   if (list.compressed) {
     list.fit(n, at_least);
     auto nnum = list.nnum;
     auto offset = list.offset;
+    auto aside = list.aside;
     int widest = 0;
     Kokkos::parallel_reduce(
         "sievelab::half_list_count", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(int k, int& mx) {
-          const int count = search(k, [](int, int) {});
+          const int count = search(k, [&](int s, int j) {
+            if (s < kListAside) aside(k, s) = j;
+          });
           nnum(k) = count;
           if (count > mx) mx = count;
         },
@@ -370,8 +381,12 @@ inline void build_half_list(const HalfListSearch& search, int n, NeighborList& l
     auto neigh = list.neigh;
     Kokkos::parallel_for(
         "sievelab::half_list_fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
-          const int e0 = offset(k);
-          search(k, [&](int s, int j) { neigh(e0 + s) = j; });
+          const int e0 = offset(k), count = nnum(k);
+          if (count <= kListAside) {
+            for (int s = 0; s < count; ++s) neigh(e0 + s) = aside(k, s);
+          } else {
+            search(k, [&](int s, int j) { neigh(e0 + s) = j; });
+          }
         });
     list.capacity = widest > 0 ? widest : 0;
     return;
@@ -428,6 +443,7 @@ inline void NeighborList::add_empty_rows(int n) {
   if (compressed) {
     Kokkos::resize(nnum, n);  // (zero-filled new rows)
     Kokkos::resize(offset, n + 1);
+    Kokkos::resize(aside, n);
     auto off = offset;
     Kokkos::parallel_for(
         "sievelab::list_new_offsets", Kokkos::RangePolicy<ExecSpace>(old + 1, n + 1),

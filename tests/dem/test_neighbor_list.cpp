@@ -8,6 +8,7 @@
 #include <set>
 
 #include "kokkos_kernels/contact_history.hpp"
+#include "tests/common/backend.hpp"
 #include "tests/dem/helpers.hpp"
 
 using namespace sievelab;
@@ -66,7 +67,7 @@ void check(double ratio, int n, std::array<bool, 3> periodic) {
   std::uniform_real_distribution<double> jump(-2e-3, 2e-3);
   for (auto& q : moved.particles)
     for (int a = 0; a < 3; ++a) q.x[a] += jump(rng);
-  // both layouts of the list (neighbor_list.hpp): the same pairs, each row's partners in the same order
+  // both layouts of the list (neighbor_list.hpp): the same pairs, each row's partners in the same order (Serial)
   std::vector<int> partners[2];
   for (const int compressed : {0, 1}) {
     SimOptions o = test_options();
@@ -83,7 +84,10 @@ void check(double ratio, int n, std::array<bool, 3> periodic) {
     EXPECT_EQ(from_list(sim2), brute_force(sim2.snapshot(), sim2.box(), sim2.skin()));
     partners[compressed] = host_rows(sim2.neighbors(), sim2.size()).partner;
   }
-  EXPECT_EQ(partners[0], partners[1]);
+  // (on Serial: elsewhere the cell sort fills a cell in the threads' order, so the two runs' rows differ)
+  if (is_serial()) {
+    EXPECT_EQ(partners[0], partners[1]);
+  }
 }
 }  // namespace
 
