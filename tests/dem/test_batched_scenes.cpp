@@ -148,6 +148,18 @@ double worst_difference(const SceneARun& a, const SceneARun& b, bool& same_bits)
   return worst;
 }
 
+// Two runs of the world that must not differ (an option that changes nothing): the same rebuilds, partial
+// ones among them, and scene A bit for bit.
+void expect_same_run(const SceneARun& a, const SceneARun& b) {
+  ASSERT_EQ(b.scene_a.x.size(), a.scene_a.x.size());
+  EXPECT_EQ(b.rebuilds, a.rebuilds);
+  EXPECT_GT(b.partial, 0);
+  EXPECT_GT(b.rebuilds, 5);
+  bool same = false;
+  const double worst = worst_difference(a, b, same);
+  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+}
+
 }  // namespace
 
 TEST(BatchedScenes, SceneInABatchRunsBitForBitAsAlone) {
@@ -192,14 +204,7 @@ TEST(BatchedScenes, WithinRoundOff) {
 TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
   if (!test::is_serial()) GTEST_SKIP() << "bit for bit only on Serial (fixed summation order)";
   const long steps = 6000;
-  const SceneARun freed = batched(steps, 0), kept = batched(steps, 1);
-  ASSERT_EQ(kept.scene_a.x.size(), freed.scene_a.x.size());
-  EXPECT_EQ(kept.rebuilds, freed.rebuilds);
-  EXPECT_GT(kept.partial, 0);
-  EXPECT_GT(kept.rebuilds, 5);
-  bool same = false;
-  const double worst = worst_difference(freed, kept, same);
-  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+  expect_same_run(batched(steps, 0), batched(steps, 1));
 }
 
 // The neighbour list compressed (the host's default) or padded (the GPU's): the same run bit for bit on
@@ -208,14 +213,7 @@ TEST(BatchedScenes, KeptSpareBuffersChangeNothing) {
 TEST(BatchedScenes, ListLayoutsChangeNothing) {
   if (!test::is_serial()) GTEST_SKIP() << "bit for bit only on Serial (fixed summation order)";
   const long steps = 6000;
-  const SceneARun padded = batched(steps, -1, 1.0, false, true, 0), compressed = batched(steps, -1, 1.0, false, true, 1);
-  ASSERT_EQ(padded.scene_a.x.size(), compressed.scene_a.x.size());
-  EXPECT_EQ(padded.rebuilds, compressed.rebuilds);
-  EXPECT_GT(compressed.partial, 0);
-  EXPECT_GT(compressed.rebuilds, 5);
-  bool same = false;
-  const double worst = worst_difference(padded, compressed, same);
-  EXPECT_TRUE(same) << "worst position difference " << worst << " m";
+  expect_same_run(batched(steps, -1, 1.0, false, true, 0), batched(steps, -1, 1.0, false, true, 1));
 }
 
 // Scenes that join another's rebuild (SimOptions::rebuild_join < 1, the GPU default) share rebuild events:
