@@ -28,10 +28,19 @@ sievelab_device_library(sievelab_core)  # OpenMPTarget: its kernels into the exe
 # (simulation_step.cpp) is compiled without contraction into FMA: contraction depends on the shape of the
 # code around an expression (the kick-drift kernel with the previous step's closing kick fused in would
 # round differently from the two kernels apart), and the Serial bit-for-bit guarantees (restarts, batched
-# scenes) must hold in a native build as in the default one. The force kernels keep it (8 % of a step).
+# scenes) must hold in a native build as in the default one.
 if(SIEVELAB_NATIVE)
   target_compile_options(sievelab_core PRIVATE -march=native)
   set_source_files_properties(simulation_step.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
+# The force kernels (instantiated in simulation.cpp): the chunked pair kernel's vector loop
+# (kokkos_kernels/pair_forces_chunked.hpp) is vectorised only if the compiler may evaluate both sides of a
+# select: -fno-trapping-math (no floating-point traps are enabled anywhere; the values are the same). And no
+# contraction into FMA either, so that the vector loop and the row kernel round alike and give the same
+# forces bit for bit (with contraction the two differ in the last bits; the chunked kernel without FMA was
+# still 1.5x the row kernel with it: settled 10k bed, Serial, 2026-12-21).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 endif()
 
 if(SIEVELAB_ENABLE_SUPERELLIPSE)

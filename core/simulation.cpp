@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "kokkos_kernels/contact_history.hpp"
 #include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/pair_forces_chunked.hpp"
 #include "kokkos_kernels/reduce_to_device.hpp"
 #include "kokkos_kernels/walls.hpp"
 
@@ -535,19 +536,45 @@ constexpr bool kHostBackend = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemS
 
 // The pair kernel of one precision, with the forces added straight into the arrays (Direct), in blocks.
 // Host backends only (use_pair_blocks): not even compiled for a GPU.
+// chunked: the chunked kernel runs each block's rows (pair_forces_chunked.hpp), else the row kernel.
 template <class Real>
 void pair_forces_in_blocks(const char* name, const PairForceData& pk, const PairBlocks& blocks, int np,
-                           bool friction, bool rolling, const DeviceScalar& out) {
+                           bool friction, bool rolling, bool chunked, const DeviceScalar& out) {
   if constexpr (kHostBackend) {
-    const PairForceKernelT<Real, true> k{pk};
-    with_tag_2<TagPair>(friction, rolling, [&](auto tag) {
-      Kokkos::deep_copy(out, run_pair_blocks<decltype(tag)>(name, k, blocks, np));
-    });
+    auto run = [&](const auto& k) {
+      with_tag_2<TagPair>(friction, rolling, [&](auto tag) {
+        Kokkos::deep_copy(out, run_pair_blocks<decltype(tag)>(name, k, blocks, np));
+      });
+    };
+    if (chunked) {
+      PairForceChunkedKernel<Real, true> k{{pk}};
+      k.np = np;
+      run(k);
+    } else {
+      run(PairForceKernelT<Real, true>{pk});
+    }
   } else {
-    (void)name, (void)pk, (void)blocks, (void)np, (void)friction, (void)rolling, (void)out;
+    (void)name, (void)pk, (void)blocks, (void)np, (void)friction, (void)rolling, (void)chunked, (void)out;
+  }
+}
+
+// The chunked kernel over all rows, through the scatter views, in work items of k.rows_per_item rows.
+template <class Real>
+void pair_forces_chunked(const char* name, const PairForceData& pk, int np, bool friction, bool rolling,
+                         const DeviceScalar& out) {
+  if constexpr (kHostBackend) {
+    PairForceChunkedKernel<Real> k{{pk}};
+    k.np = np;
+    reduce_max_2<PairForceChunkedKernel<Real>, TagPair>(name, k, (np + k.rows_per_item - 1) / k.rows_per_item,
+                                                        friction, rolling, out);
+  } else {
+    (void)name, (void)pk, (void)np, (void)friction, (void)rolling, (void)out;
   }
 }
 }  // namespace
+
+// The finest cut use_pair_blocks plans (SimOptions::pair_block_split says why 4).
+constexpr int kMaxPairBlockSplit = 4;
 
 bool Simulation::use_pair_blocks() {
   if (!kHostBackend || opt_.pair_blocks == 0 || (opt_.pair_blocks < 0 && !kScatterDuplicated)) {
@@ -559,7 +586,7 @@ bool Simulation::use_pair_blocks() {
     const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
     const int span = max_pair_span(list_, np_);
     pair_blocks_ = opt_.pair_block_split > 0 ? split_pair_blocks(span, np_, opt_.pair_block_split)
-                                             : plan_pair_blocks(span, np_, per_color, 1);
+                                             : plan_pair_blocks(span, np_, per_color, kMaxPairBlockSplit);
     if (pair_blocks_.blocks_of_color(pair_blocks_.colors - 1) < 1) pair_blocks_ = PairBlocks{};
     pair_blocks_planned_ = true;
   }
@@ -599,16 +626,22 @@ void Simulation::compute_forces(double history_dt) {
   pk.scene = s_.scene_id;
   pk.scene_ratio = scene_ratio_;
   pk.limit = opt_.max_overlap_ratio;
+  const bool chunked = kHostBackend && opt_.pair_chunks != 0;
   if (blocks) {
     ++block_evaluations_;
     if (opt_.precision == Precision::Mixed)
       pair_forces_in_blocks<float>("sievelab::pair_forces_mixed_blocks", pk, pair_blocks_, np_, friction_, rolling_,
-                                   flag_scalar(0));
+                                   chunked, flag_scalar(0));
     else
       pair_forces_in_blocks<double>("sievelab::pair_forces_blocks", pk, pair_blocks_, np_, friction_, rolling_,
-                                    flag_scalar(0));
+                                    chunked, flag_scalar(0));
   } else {
-    if (opt_.precision == Precision::Mixed)
+    if (chunked) {
+      if (opt_.precision == Precision::Mixed)
+        pair_forces_chunked<float>("sievelab::pair_forces_mixed_chunked", pk, np_, friction_, rolling_, flag_scalar(0));
+      else
+        pair_forces_chunked<double>("sievelab::pair_forces_chunked", pk, np_, friction_, rolling_, flag_scalar(0));
+    } else if (opt_.precision == Precision::Mixed)
       reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk},
                                                      np_, friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks);
     else

@@ -55,12 +55,13 @@ struct SimOptions {
   // thread and color; 1: wherever the list gives at least 2 blocks per color (also on Serial, for tests);
   // 0: never. Ignored on GPUs (atomics there).
   int pair_blocks = -1;
-  // The blocks' cut (pair_blocks.hpp): k, for blocks of span/k rows in k + 1 colors; 0: k = 1, two colors,
-  // where that gives every color enough blocks (else the scatter views). A finer cut lets a list with few
-  // blocks run without the per-thread force copies (their 48·threads bytes per particle); on this 2-core VM
-  // it is slower than the copies: the settled 10k bed, OpenMP-2, k = 4: 12.9–15.4 against 12.9–16.6 M
-  // particle-steps/s, median 13.0 against 16.3, for 96 bytes per particle less (5 runs each, interleaved,
-  // 2026-12-20: bench_settle 10000 30000 blocksplit=4 against pairblocks=0).
+  // The blocks' cut (pair_blocks.hpp): k, for blocks of span/k rows in k + 1 colors; 0: the smallest k up to
+  // 4 that gives every color enough blocks (else the scatter views). A finer cut lets a list with few blocks
+  // run without the per-thread force copies (their 48·threads bytes per particle). With the row kernel that
+  // was slower than the copies on this 2-core VM (the settled 10k bed, OpenMP-2, k = 4: median 13.0 against
+  // 16.3 M particle-steps/s, 2026-12-20); with the chunked kernel (pair_chunks) it is as fast or faster:
+  // 18.1–18.7 against 16.7–17.5, with 0.6–0.8 MB less peak RSS (2026-12-21, bench_settle 10000 30000
+  // blocksplit=4 against pairblocks=0, two runs each, interleaved), hence k up to 4 by default.
   int pair_block_split = 0;
   // The wall kernel visits only the rows that may touch a wall before their next rebuild (find_wall_rows,
   // walls.hpp); true: every row, as it did before (for tests and benchmarks; the forces are the same).
@@ -69,6 +70,10 @@ struct SimOptions {
   // backend's choice (compressed on the host, where memory per particle counts; padded on GPUs, where a
   // warp reads consecutive entries). The forces are the same either way (bit for bit on Serial).
   int compressed_list = -1;
+  // Host backends: the pair forces in chunks of contacts whose force law the CPU evaluates in vector lanes
+  // (kokkos_kernels/pair_forces_chunked.hpp; the same forces, bit for bit on one thread). −1 or 1: chunked
+  // on the host; 0: the row kernel, one contact after the other (GPUs always run that one).
+  int pair_chunks = -1;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have

@@ -27,24 +27,28 @@ KOKKOS_INLINE_FUNCTION double hertz_constant(const PairCoeffs& c, double r_eff) 
   return (2.0 / 3.0) * c.e_eff * Kokkos::Experimental::sqrt(r_eff);
 }
 
+// The laws below are written without branches: each case is computed and the taken one selected with `?:`
+// on a comparison (no short-circuit `&&`/`||`, no bool locals), so that GCC vectorises a loop over contacts
+// (the chunked pair kernel of pair_forces_chunked.hpp, 8 contacts per AVX-512 instruction) and a GPU thread
+// takes no divergent path. The taken path does the same arithmetic, in the same order, as the branched form
+// it replaced: results are bit for bit the same (checked by the pair-kernel test that compares the two
+// kernels).
+
 // Magnitude of the normal force along n (positive = repulsive), clamped at zero.
 // delta > 0 overlap, vn = (v_i − v_j)·n with n pointing from j to i (negative while approaching).
 // Real = double everywhere except the mixed-precision pair kernel (Real = float, pair_forces.hpp).
 template <class Real>
 KOKKOS_INLINE_FUNCTION Real normal_force(const PairCoeffs& c, Real r_eff, Real m_eff, Real delta, Real vn) {
   const Real e_eff = static_cast<Real>(c.e_eff);
+  const Real gamma_n = static_cast<Real>(c.gamma_n);
   // √R̄·δ^½ = √(R̄δ): one square root serves the elastic term and both damping laws
   const Real sqrt_rd = Kokkos::Experimental::sqrt(r_eff * delta);
   const Real elastic = Real(2.0 / 3.0) * e_eff * delta * sqrt_rd;  // K δ^1.5
-  Real damping;
-  if (c.damping == static_cast<int>(DampingLaw::Tsuji)) {
-    // Eq. 3.3: γn·(m*·(3E/(1−σ²))·√R̄·δ^½)^½·(V·n)
-    damping = static_cast<Real>(c.gamma_n) * Kokkos::Experimental::sqrt(m_eff * Real(3.0) * e_eff * sqrt_rd) * vn;
-  } else {
-    // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
-    damping = static_cast<Real>(c.gamma_n) * e_eff * sqrt_rd * vn;
-  }
-  const Real fn = elastic - damping;
+  // Eq. 3.3: γn·(m*·(3E/(1−σ²))·√R̄·δ^½)^½·(V·n)
+  const Real tsuji = gamma_n * Kokkos::Experimental::sqrt(m_eff * Real(3.0) * e_eff * sqrt_rd) * vn;
+  // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
+  const Real brilliantov = gamma_n * e_eff * sqrt_rd * vn;
+  const Real fn = elastic - (c.damping == static_cast<int>(DampingLaw::Tsuji) ? tsuji : brilliantov);
   return fn > Real(0) ? fn : Real(0);
 }
 
@@ -53,59 +57,64 @@ KOKKOS_INLINE_FUNCTION double hertz_energy(const PairCoeffs& c, double r_eff, do
   return 0.4 * hertz_constant(c, r_eff) * delta * delta * Kokkos::Experimental::sqrt(delta);
 }
 
+// a where the mask is not 0, else b, per component. Masks are 0 or 1 of the arithmetic's own type: GCC 12
+// does not vectorise a loop with bool or int masks among doubles ("no vectype").
+template <class Real>
+KOKKOS_INLINE_FUNCTION Vec3T<Real> select(Real mask, Vec3T<Real> a, Vec3T<Real> b) {
+  return {mask != Real(0) ? a.x : b.x, mask != Real(0) ? a.y : b.y, mask != Real(0) ? a.z : b.z};
+}
+
 // Tangential force of Eq. 4.4 from the tangential displacement ξ (history), updated in place:
 // ξ is first rotated onto the current tangent plane (magnitude kept), then advanced by vt·dt, and capped at
 // ξs,max when sliding. Returns the force on particle i.
 template <class Real>
 KOKKOS_INLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn, Real delta, Vec3T<Real> n,
                                                     Vec3T<Real> vt, Real dt, Vec3T<Real>& xi) {
-  // rotate the stored displacement onto the tangent plane, keeping its length
+  // rotate the stored displacement onto the tangent plane, keeping its length (a zero ξ stays zero)
   const Real len0_2 = dot(xi, xi);
-  if (len0_2 > Real(0)) {
-    const Real xn = dot(xi, n);
-    const Real len1_2 = len0_2 - xn * xn;
-    xi = xi - xn * n;
-    // scale by (1 − q)^−½, q = ξn²/|ξ|²: the series to q² is exact to round-off for the q < 1e-4 of normal
-    // rotation between steps; a large rotation takes the square root
-    const Real q = xn * xn / len0_2;
-    if (q < Real(1e-4)) {
-      xi = (Real(1) + q * (Real(0.5) + Real(0.375) * q)) * xi;
-    } else if (len1_2 > Real(0)) {
-      xi = Kokkos::Experimental::sqrt(len0_2 / len1_2) * xi;
-    }
-  }
+  const Real xn = dot(xi, n);
+  const Real len1_2 = len0_2 - xn * xn;
+  // scale by (1 − q)^−½, q = ξn²/|ξ|²: the series to q² is exact to round-off for the q < 1e-4 of normal
+  // rotation between steps; a large rotation takes the square root
+  const Real q = xn * xn / (len0_2 > Real(0) ? len0_2 : Real(1));
+  const Real series = Real(1) + q * (Real(0.5) + Real(0.375) * q);
+  const Real exact = Kokkos::Experimental::sqrt(len0_2 / (len1_2 > Real(0) ? len1_2 : Real(1)));
+  const Real scale = q < Real(1e-4) ? series : (len1_2 > Real(0) ? exact : Real(1));
+  xi = select(len0_2 > Real(0) ? Real(1) : Real(0), scale * (xi - xn * n), xi);
   xi = xi + dt * vt;
   const Real xi_len2 = dot(xi, xi);
   const Real mu_s = static_cast<Real>(c.mu_s);
   const Real xi_max = mu_s * static_cast<Real>(c.shear_ratio) * delta;  // Eq. 4.4
-  if (xi_len2 <= Real(0) || xi_max <= Real(0) || fn <= Real(0)) return {Real(0), Real(0), Real(0)};
+  // no force without a displacement, a friction limit and a normal force
+  // (a count, not a chain of conditions: GCC turns the chain into bool logic that it cannot vectorise)
+  const Real missing = (xi_len2 > Real(0) ? Real(0) : Real(1)) + (xi_max > Real(0) ? Real(0) : Real(1)) +
+                       (fn > Real(0) ? Real(0) : Real(1));
+  const Real live = missing == Real(0) ? Real(1) : Real(0);
   const Real len = Kokkos::Experimental::sqrt(xi_len2);
-  if (!std::is_same<Real, double>::value) {
+  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
+  const Real slide = len >= xi_max ? Real(1) : Real(0);
+  Vec3T<Real> dir, stick;
+  if constexpr (!std::is_same<Real, double>::value) {
     // FP32: the FP64 path's 1/(len·ξmax) overflows for a contact that has just begun (δ ~ 1e-20 m in a
     // touching lattice puts len·ξmax below 1e-38), so the quotients 1/len and len/ξmax are taken apart
     const Real inv_len = Real(1) / len;
-    if (len >= xi_max) {
-      const Vec3T<Real> dir = inv_len * xi;
-      xi = xi_max * dir;
-      return (-mu_s * fn) * dir;
-    }
+    dir = inv_len * xi;
     Real one_minus = Real(1) - len / xi_max;
-    if (one_minus < Real(0)) one_minus = Real(0);
+    one_minus = one_minus < Real(0) ? Real(0) : one_minus;
     const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));
-    return (-magnitude * inv_len) * xi;
+    stick = (-magnitude * inv_len) * xi;
+  } else {
+    const Real inv = Real(1) / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
+    dir = (xi_max * inv) * xi;
+    // 1 − |ξ|/ξmax, at least 0: just below sliding, rounding can put len²·inv above 1 although len < ξmax (in
+    // FP32 a negative value under the square root gave NaN)
+    Real one_minus = Real(1) - xi_len2 * inv;
+    one_minus = one_minus < Real(0) ? Real(0) : one_minus;
+    const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));
+    stick = (-magnitude * xi_max * inv) * xi;
   }
-  const Real inv = Real(1) / (len * xi_max);  // one division: 1/len = ξmax·inv, len/ξmax = len²·inv
-  if (len >= xi_max) {  // sliding: the spring does not stretch beyond ξs,max and |Ft| = μs·Fn
-    const Vec3T<Real> dir = (xi_max * inv) * xi;
-    xi = xi_max * dir;
-    return (-mu_s * fn) * dir;
-  }
-  // 1 − |ξ|/ξmax, at least 0: just below sliding, rounding can put len²·inv above 1 although len < ξmax (in FP32
-  // a negative value under the square root gave NaN)
-  Real one_minus = Real(1) - xi_len2 * inv;
-  if (one_minus < Real(0)) one_minus = Real(0);
-  const Real magnitude = mu_s * fn * (Real(1) - one_minus * Kokkos::Experimental::sqrt(one_minus));
-  return (-magnitude * xi_max * inv) * xi;
+  xi = select(live * slide, xi_max * dir, xi);
+  return select(live, select(slide, (-mu_s * fn) * dir, stick), Vec3T<Real>{Real(0), Real(0), Real(0)});
 }
 
 // Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂

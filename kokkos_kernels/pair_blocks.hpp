@@ -79,7 +79,7 @@ struct BlockRowsOfColor {
   KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int b, double& m) const {
     const int begin = (colors * b + color) * block;
     const int end = begin + block < np ? begin + block : np;
-    for (int i = begin; i < end; ++i) k(tag, i, m);
+    k.rows(tag, begin, end, m);  // (the row kernel: one row after the other; the chunked one: in chunks)
   }
 };
 

@@ -41,6 +41,48 @@ struct PairForceData {
   double limit = 1e300;
 };
 
+// What one touching pair adds: the force on i (on j it is −f) and the torques on i and j.
+template <class Real>
+struct PairContact {
+  Vec3T<Real> f, ti, tj;
+};
+
+// The force law of one touching pair (contact_law.hpp: Eq. 3.3/4.3, 4.4, 3.5), written once for the row
+// kernel below and the chunked host kernel (pair_forces_chunked.hpp): d from j to i, |d| = dist,
+// δ = R_i + R_j − dist > 0, dv = v_i − v_j; ŵ = ω/|ω| (read only with Rolling). ξ (xs) is updated in place.
+template <class Real, bool Friction, bool Rolling>
+KOKKOS_INLINE_FUNCTION PairContact<Real> pair_contact(const PairCoeffs& c, const Vec3& d, double dist, double delta,
+                                                      double ri, double rj, double mi, double mj, Vec3T<Real> dv,
+                                                      Vec3T<Real> wi, Vec3T<Real> wj, Vec3T<Real> wi_hat,
+                                                      Vec3T<Real> wj_hat, Real dt, Vec3T<Real>& xs) {
+  using V = Vec3T<Real>;
+  const V n = convert<Real>((1.0 / dist) * d);
+  const double inv = 1.0 / ((ri + rj) * (mi + mj));  // one division for both reduced quantities
+  const Real r_eff = static_cast<Real>(ri * rj * (mi + mj) * inv);
+  const Real m_eff = static_cast<Real>(mi * mj * (ri + rj) * inv);
+  const Real ri_r = static_cast<Real>(ri), rj_r = static_cast<Real>(rj);
+  // relative velocity of the contact points (contact point at −R_i·n from i and +R_j·n from j)
+  const V vrel = dv - cross(ri_r * wi + rj_r * wj, n);
+  const Real vn = dot(vrel, n);
+  const Real fn = normal_force(c, r_eff, m_eff, static_cast<Real>(delta), vn);
+  PairContact<Real> out;
+  out.f = fn * n;
+  V tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
+  if constexpr (Friction) {
+    const V vt = vrel - vn * n;
+    const V ft = tangential_force(c, fn, static_cast<Real>(delta), n, vt, dt, xs);
+    out.f = out.f + ft;
+    tij = Real(-1) * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
+  }
+  out.ti = ri_r * tij;
+  out.tj = rj_r * tij;
+  if constexpr (Rolling) {
+    out.ti = out.ti + rolling_torque(c, ri_r, fn, wi_hat);
+    out.tj = out.tj + rolling_torque(c, rj_r, fn, wj_hat);
+  }
+  return out;
+}
+
 // Real = double: everything in FP64. Real = float (SimOptions::precision = Mixed): positions, the
 // separation, the distance and the overlap δ = R_i + R_j − |d| stay FP64 (δ is a small difference of
 // large numbers); the force law, the history update and the per-particle sums run in FP32, and the sums
@@ -86,43 +128,30 @@ struct PairForceKernelT : PairForceData {
       const double dmin = 2.0 * (ri < rj ? ri : rj);
       if (delta > max_ratio * dmin) max_ratio = delta / dmin;
       if (delta > limit * dmin) Kokkos::atomic_fetch_max(&scene_ratio(scene(i)), delta / dmin);
-      const V n = convert<Real>((1.0 / dist) * d);
-      const double mj = mass(j);
-      const double inv = 1.0 / (rsum * (mi + mj));  // one division for both reduced quantities
-      const Real r_eff = static_cast<Real>(ri * rj * (mi + mj) * inv);
-      const Real m_eff = static_cast<Real>(mi * mj * rsum * inv);
       const PairCoeffs c = coeffs(mat_i, material(j));
-      const V vj = convert<Real>(load(v, j));
       const V wj = convert<Real>(load(w, j));
-      const Real ri_r = static_cast<Real>(ri), rj_r = static_cast<Real>(rj);
-      // relative velocity of the contact points (contact point at −R_i·n from i and +R_j·n from j)
-      const V vrel = (vi - vj) - cross(ri_r * wi + rj_r * wj, n);
-      const Real vn = dot(vrel, n);
-      const Real fn = normal_force(c, r_eff, m_eff, static_cast<Real>(delta), vn);
-      V fij = fn * n;
-      V tij{0, 0, 0};  // torque on i from the tangential force; on j it is (rj/ri)·tij
-      if (Friction) {
-        const V vt = vrel - vn * n;
-        V xs = convert<Real>(load(hist, e));
-        const V ft = tangential_force(c, fn, static_cast<Real>(delta), n, vt, static_cast<Real>(dt), xs);
-        store(hist, e, convert<double>(xs));
-        fij = fij + ft;
-        tij = Real(-1) * cross(n, ft);  // per unit radius: (−R n) × Ft = −R (n × Ft)
-      }
-      V ti_c = ri_r * tij;
-      V tj_c = rj_r * tij;
-      if (Rolling) {
-        ti_c = ti_c + rolling_torque(c, ri_r, fn, wi_hat);
-        tj_c = tj_c + rolling_torque(c, rj_r, fn, static_cast<Real>(w_inv_norm(j)) * wj);
-      }
+      const V wj_hat = Rolling ? static_cast<Real>(w_inv_norm(j)) * wj : wj;
+      V xs{0, 0, 0};
+      if (Friction) xs = convert<Real>(load(hist, e));
+      const PairContact<Real> pc = pair_contact<Real, Friction, Rolling>(
+          c, d, dist, delta, ri, rj, mi, mass(j), vi - convert<Real>(load(v, j)), wi, wj, wi_hat, wj_hat,
+          static_cast<Real>(dt), xs);
+      if (Friction) store(hist, e, convert<double>(xs));
+      const V fij = pc.f;
       fi = fi + fij;
-      ti = ti + ti_c;
+      ti = ti + pc.ti;
       add_to(fa, j, convert<double>(Real(-1) * fij));
-      add_to(ta, j, convert<double>(tj_c));
+      add_to(ta, j, convert<double>(pc.tj));
     }
     if (!touched) return;  // (pairs listed, none in contact: the sums are zero)
     add_to(fa, i, convert<double>(fi));
     add_to(ta, i, convert<double>(ti));
+  }
+
+  // Rows begin .. end − 1, one after the other (what the block runner of pair_blocks.hpp calls).
+  template <class Tag>
+  KOKKOS_INLINE_FUNCTION void rows(Tag tag, const int begin, const int end, double& max_ratio) const {
+    for (int i = begin; i < end; ++i) (*this)(tag, i, max_ratio);
   }
 
   template <class S, class D>

@@ -13,6 +13,7 @@ add_executable(sievelab_dem_tests
   dem/test_energy.cpp
   dem/test_neighbor_list.cpp
   dem/test_pair_blocks.cpp
+  dem/test_pair_kernels.cpp
   dem/test_vibrating_wall.cpp
   dem/test_settled_bed.cpp
   dem/test_input_validation.cpp
@@ -33,7 +34,7 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
 # path OpenMP takes by default; not the bit-for-bit batch test (a scene's blocks fall differently in a batch).
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_blocks
                      TEST_PREFIX blocks.
-                     TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
+                     TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:PairKernels.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
                      PROPERTIES LABELS "dem;blocks" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=1)
 # The list, history and many-particle tests once more with the other layout of the neighbour list than the
 # backend's default (padded on the host, compressed on GPUs; SimOptions::compressed_list).
@@ -44,7 +45,7 @@ else()
 endif()
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_layout
                      TEST_PREFIX ${SIEVELAB_OTHER_LIST_LAYOUT}.
-                     TEST_FILTER "NeighborList.*:Friction.*:Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:BatchedScenes.*:WallRows.*"
+                     TEST_FILTER "NeighborList.*:Friction.*:Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:PairKernels.*:BatchedScenes.*:WallRows.*"
                      PROPERTIES LABELS "dem;layout" ENVIRONMENT SIEVELAB_TEST_LIST_LAYOUT=${SIEVELAB_OTHER_LIST_LAYOUT})
 
 configure_file(common/source_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tests/common/source_paths.hpp @ONLY)

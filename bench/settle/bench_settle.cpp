@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [profile]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [chunks=0|1] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
                          "    (SimOptions::walls_visit_every_row; the same forces)\n"
                          "  list=padded|compressed: the neighbour list's layout (SimOptions::compressed_list; default:\n"
                          "    the backend's choice; the same forces)\n"
+                         "  chunks=0|1: host pair forces in vectorised chunks of contacts or one contact after the other\n"
+                         "    (SimOptions::pair_chunks; default: chunked on the host; the same forces)\n"
                          "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1, block_split = 0;
   bool walls_all = false, profile = false;
-  int compressed_list = -1;
+  int compressed_list = -1, pair_chunks = -1;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
@@ -52,8 +54,9 @@ int main(int argc, char** argv) {
     else if (arg == "walls=all") walls_all = true;
     else if (arg == "profile") profile = true;
     else if (arg == "list=padded" || arg == "list=compressed") compressed_list = arg == "list=compressed";
+    else if (arg == "chunks=0" || arg == "chunks=1") pair_chunks = arg.back() - '0';
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, profile)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, chunks=0|1, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   opt.pair_block_split = block_split;
   opt.walls_visit_every_row = walls_all;
   opt.compressed_list = compressed_list;
+  opt.pair_chunks = pair_chunks;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
   j["pair_min_blocks"] = min_blocks;
   j["pair_blocks_option"] = pair_blocks;
   j["pair_block_split_option"] = block_split;
+  j["pair_chunks_option"] = pair_chunks;
   j["pair_block_colors_last"] = sim.pair_block_colors();
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
   j["box_side_m"] = sp.side;

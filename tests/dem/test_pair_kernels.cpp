@@ -1,0 +1,143 @@
+// The two pair kernels of the host backends give the same forces: the row kernel (pair_forces.hpp, one
+// contact after the other, what GPUs run) and the chunked kernel (pair_forces_chunked.hpp, the force law in
+// vector lanes over chunks of 64 contacts, the host's default; SimOptions::pair_chunks).
+// On Serial they must agree bit for bit: the same arithmetic per contact (one function, pair_contact), and
+// every sum in the same order. Any slip shows: a contact dropped at a chunk's edge, a row's sum added twice or
+// to the wrong row, a lane taking the wrong side of a select, or a history not stored. The bed below has
+// rows of more than 64 contacts (a large sphere among small ones), both damping laws, friction with sticking
+// and sliding contacts, a frictionless material pair (ξs,max = 0) and rolling resistance.
+// On OpenMP the threads split the rows differently between the kernels (work items of 64 rows against single
+// rows), so their per-thread force copies sum in another order: round-off, bounded as in test_pair_blocks.cpp.
+// GPUs run the row kernel only, and the option is ignored there: nothing to compare.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "tests/dem/helpers.hpp"
+
+using namespace sievelab;
+using namespace sievelab::test;
+
+namespace {
+
+constexpr bool kHost = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+constexpr bool kOneThread = std::is_same<ExecSpace, Kokkos::Serial>::value;
+
+// 3000 random spheres of radii 0.25-1 mm, and (`big`) three of 4.5 mm, in a box periodic in x and y, overlapping where
+// they fall; three materials: "a" and "b" (Tsuji damping, friction, rolling), "c" (Brilliantov damping with a,
+// frictionless with b).
+SystemSpec mixed_bed(bool friction, bool big) {
+  Props p;
+  const double side = 0.025;
+  SystemSpec s;
+  s.set_box({0, 0, 0}, {side, side, side}, {true, true, false});
+  const int a = s.materials.add({"a", p.density, p.E, p.poisson});
+  const int b = s.materials.add({"b", 1.5 * p.density, 3 * p.E, 0.25});
+  const int c = s.materials.add({"c", 0.8 * p.density, 0.5 * p.E, 0.35});
+  s.materials.set_default({DampingLaw::Tsuji, 0.3, friction ? 0.5 : 0.0, friction ? 0.05 : 0.0});
+  s.materials.set_pair(a, c, {DampingLaw::Brilliantov, 2e-5, friction ? 0.3 : 0.0, 0.0});
+  s.materials.set_pair(b, c, {DampingLaw::Tsuji, 0.5, 0.0, friction ? 0.02 : 0.0});
+  s.gravity = {0, 0, -9.81};
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> pos(0, side), rad(0.25e-3, 1e-3), vel(-0.3, 0.3);
+  std::uniform_int_distribution<int> mat(0, 2);
+  const int nbig = big ? 3 : 0;
+  for (int i = 0; i < 3000 + nbig; ++i) {
+    ParticleSpec q;
+    q.radius = i < nbig ? 4.5e-3 : rad(rng);
+    q.x = {pos(rng), pos(rng), i < nbig ? side / 2 : pos(rng)};
+    q.v = {vel(rng), vel(rng), vel(rng)};
+    q.w = {vel(rng) * 300, vel(rng) * 300, vel(rng) * 300};
+    q.material = mat(rng);
+    s.add_particle(q);
+  }
+  return s;
+}
+
+SimOptions options(int chunks) {
+  SimOptions o = test_options();
+  o.pair_chunks = chunks;
+  o.max_overlap_ratio = 1e9;  // random placement overlaps
+  o.dt = 1e-7;
+  return o;
+}
+
+double largest(const std::vector<std::array<double, 3>>& f) {
+  double m = 0;
+  for (const auto& r : f)
+    for (double c : r) m = std::max(m, std::fabs(c));
+  return m;
+}
+
+// Largest |a - b| over rows and components, relative to the largest |a|.
+double relative_difference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
+  return d / largest(a);
+}
+
+// Serial: equal bit for bit. OpenMP: within `bound` of the largest value.
+void expect_same(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b,
+                 double bound, const char* what) {
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(largest(a), 0.0) << what;
+  if (kOneThread) {
+    long differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int c = 0; c < 3; ++c) differ += a[i][c] != b[i][c];
+    EXPECT_EQ(differ, 0) << what << ": components that differ";
+  } else {
+    EXPECT_LT(relative_difference(a, b), bound) << what;
+  }
+}
+
+// The largest number of listed partners of one row (the chunks hold 64 contacts).
+int longest_row(const Simulation& sim) {
+  const HostListRows rows = host_rows(sim.neighbors(), sim.size());
+  int m = 0;
+  for (int i = 0; i < sim.size(); ++i) m = std::max(m, rows.start[i + 1] - rows.start[i]);
+  return m;
+}
+
+void expect_kernels_agree(bool friction, int pair_blocks) {
+  if (!kHost) GTEST_SKIP() << "GPU backends run the row kernel only";
+  // (the large spheres make cells so large that the list gives no blocks: the blocks run without them)
+  const SystemSpec bed = mixed_bed(friction, pair_blocks == 0);
+  SimOptions row_opt = options(0), chunk_opt = options(1);
+  row_opt.pair_blocks = chunk_opt.pair_blocks = pair_blocks;
+  Simulation rows(bed, row_opt), chunks(bed, chunk_opt);
+  if (pair_blocks == 0) {
+    ASSERT_GT(longest_row(chunks), 64) << "the bed should have a row longer than a chunk";
+  }
+  rows.evaluate_forces();
+  chunks.evaluate_forces();
+  if (pair_blocks == 1) {
+    ASSERT_GT(chunks.pair_block_rows(), 0) << "the list should allow blocks";
+  }
+  // (bounds on OpenMP: FP64 a few ulp of the largest force; FP32 pair arithmetic ~20 terms of FP32 round-off;
+  // after 200 steps the growth test_pair_blocks.cpp measured, x 20-60)
+  const bool mixed = test_options().precision == Precision::Mixed;
+  HostSnapshot a = rows.snapshot(), b = chunks.snapshot();
+  expect_same(a.force, b.force, mixed ? 1e-6 : 1e-12, "force");
+  if (friction) expect_same(a.torque, b.torque, mixed ? 1e-6 : 1e-12, "torque");  // (none without friction)
+  rows.step(200);
+  chunks.step(200);
+  EXPECT_GT(chunks.rebuilds(), 1);
+  a = rows.snapshot();
+  b = chunks.snapshot();
+  expect_same(a.x, b.x, mixed ? 1e-7 : 1e-12, "x after 200 steps");
+  expect_same(a.v, b.v, mixed ? 1e-5 : 1e-9, "v after 200 steps");
+  expect_same(a.w, b.w, mixed ? 1e-4 : 1e-7, "w after 200 steps");  // (the initial spins, without friction)
+  expect_same(a.force, b.force, mixed ? 1e-4 : 1e-7, "force after 200 steps");  // (ξ too: a wrong
+  // history changes the tangential forces)
+}
+
+}  // namespace
+
+TEST(PairKernels, ChunkedEqualsRowKernelWithFrictionAndRolling) { expect_kernels_agree(true, 0); }
+TEST(PairKernels, ChunkedEqualsRowKernelFrictionless) { expect_kernels_agree(false, 0); }
+// the blocks of rows of pair_blocks.hpp run the chunked kernel over each block
+TEST(PairKernels, ChunkedEqualsRowKernelInBlocks) { expect_kernels_agree(true, 1); }
