@@ -63,7 +63,7 @@ PairCoeffs MaterialTable::coeffs(int a, int b) const {
   c.gamma_n = l.gamma_n;
   c.mu_s = l.mu_s;
   c.mu_r = l.mu_r;
-  c.damping = static_cast<int>(l.damping);
+  c.damping = static_cast<double>(l.damping);
   return c;
 }
 

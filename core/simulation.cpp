@@ -247,6 +247,13 @@ void Simulation::upload(const SystemSpec& spec) {
   for (int a = 0; a < nm; ++a)
     for (int b = 0; b < nm; ++b) hcoef(a, b) = spec.materials.coeffs(a, b);
   Kokkos::deep_copy(coeffs_, hcoef);
+  uniform_coeffs_ = true;
+  for (int a = 0; a < nm; ++a)
+    for (int b = 0; b < nm; ++b) {
+      const PairCoeffs &c = hcoef(a, b), &c0 = hcoef(0, 0);
+      uniform_coeffs_ = uniform_coeffs_ && c.e_eff == c0.e_eff && c.shear_ratio == c0.shear_ratio &&
+                        c.gamma_n == c0.gamma_n && c.mu_s == c0.mu_s && c.mu_r == c0.mu_r && c.damping == c0.damping;
+    }
   walls_ = View<Wall*>("walls", std::max(nwalls_, 1));
   auto hwalls = Kokkos::create_mirror_view(walls_);
   for (int k = 0; k < nwalls_; ++k) hwalls(k) = spec.walls[k];
@@ -586,7 +593,8 @@ bool Simulation::use_pair_blocks() {
     const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
     const int span = max_pair_span(list_, np_);
     pair_blocks_ = opt_.pair_block_split > 0 ? split_pair_blocks(span, np_, opt_.pair_block_split)
-                                             : plan_pair_blocks(span, np_, per_color, kMaxPairBlockSplit);
+                                             : plan_pair_blocks(span, np_, per_color, kMaxPairBlockSplit,
+                                                                std::min(per_color, ExecSpace::concurrency()));
     if (pair_blocks_.blocks_of_color(pair_blocks_.colors - 1) < 1) pair_blocks_ = PairBlocks{};
     pair_blocks_planned_ = true;
   }
@@ -614,6 +622,7 @@ void Simulation::compute_forces(double history_dt) {
   pk.material = s_.material;
   pk.list = list_;
   pk.coeffs = coeffs_;
+  pk.uniform_coeffs = uniform_coeffs_;
   if (blocks) {
     pk.force_direct = DirectVec(s_.force);
     pk.torque_direct = DirectVec(s_.torque);

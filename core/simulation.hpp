@@ -52,8 +52,8 @@ struct SimOptions {
   // Host backends: run the pair forces in blocks of rows that never write the same row at the same time
   // (kokkos_kernels/pair_blocks.hpp) instead of through per-thread copies of the force arrays. −1: where
   // those copies would be made (OpenMP with more than one thread) and the list gives at least 4 blocks per
-  // thread and color; 1: wherever the list gives at least 2 blocks per color (also on Serial, for tests);
-  // 0: never. Ignored on GPUs (atomics there).
+  // thread and color, or else, in the finest cut, one per thread and color; 1: wherever the list gives at
+  // least 2 blocks per color (also on Serial, for tests); 0: never. Ignored on GPUs (atomics there).
   int pair_blocks = -1;
   // The blocks' cut (pair_blocks.hpp): k, for blocks of span/k rows in k + 1 colors; 0: the smallest k up to
   // 4 that gives every color enough blocks (else the scatter views). A finer cut lets a list with few blocks
@@ -269,6 +269,7 @@ class Simulation {
   ScalarView scene_ratio_;  // per scene: the largest overlap ratio past the limit the force kernels saw (else 0)
   double rebuild_join_ = 1;
   ScatterVec force_scatter_, torque_scatter_;  // made only when the pair forces go through them
+  bool uniform_coeffs_ = false;  // every material pair has the same coefficients (PairForceData)
   bool pair_blocks_planned_ = false;  // pair_blocks_ is for the current list (reset by rebuilds and loads)
   PairBlocks pair_blocks_;
   long block_evaluations_ = 0;

@@ -19,7 +19,7 @@ struct PairCoeffs {
   double gamma_n = 0;      // Eq. 3.3: dimensionless; Eq. 4.3: seconds
   double mu_s = 0;         // sliding friction
   double mu_r = 0;         // rolling friction (dimensionless, multiplies R_i, Eq. 3.5)
-  int damping = 0;         // DampingLaw
+  double damping = 0;      // DampingLaw, as a double: the chunked pair kernel gathers it with the other fields
 };
 
 // Hertz constant K in F = K·δ^1.5 (Eq. 3.3 / 4.3): K = 2E√R̄ / (3(1−σ²)).
@@ -37,8 +37,10 @@ KOKKOS_INLINE_FUNCTION double hertz_constant(const PairCoeffs& c, double r_eff) 
 // Magnitude of the normal force along n (positive = repulsive), clamped at zero.
 // delta > 0 overlap, vn = (v_i − v_j)·n with n pointing from j to i (negative while approaching).
 // Real = double everywhere except the mixed-precision pair kernel (Real = float, pair_forces.hpp).
+// (Forced inline, as tangential_force and pair_contact: the chunked kernel's loop is vectorised only with
+// the whole law inlined into it, and GCC's inliner gives up on it once it has several instantiations.)
 template <class Real>
-KOKKOS_INLINE_FUNCTION Real normal_force(const PairCoeffs& c, Real r_eff, Real m_eff, Real delta, Real vn) {
+KOKKOS_FORCEINLINE_FUNCTION Real normal_force(const PairCoeffs& c, Real r_eff, Real m_eff, Real delta, Real vn) {
   const Real e_eff = static_cast<Real>(c.e_eff);
   const Real gamma_n = static_cast<Real>(c.gamma_n);
   // √R̄·δ^½ = √(R̄δ): one square root serves the elastic term and both damping laws
@@ -48,7 +50,7 @@ KOKKOS_INLINE_FUNCTION Real normal_force(const PairCoeffs& c, Real r_eff, Real m
   const Real tsuji = gamma_n * Kokkos::Experimental::sqrt(m_eff * Real(3.0) * e_eff * sqrt_rd) * vn;
   // Eq. 4.3: γn·(E/(1−σ²))·√R̄·√δ·(V·n)
   const Real brilliantov = gamma_n * e_eff * sqrt_rd * vn;
-  const Real fn = elastic - (c.damping == static_cast<int>(DampingLaw::Tsuji) ? tsuji : brilliantov);
+  const Real fn = elastic - (c.damping == static_cast<double>(DampingLaw::Tsuji) ? tsuji : brilliantov);
   return fn > Real(0) ? fn : Real(0);
 }
 
@@ -60,7 +62,7 @@ KOKKOS_INLINE_FUNCTION double hertz_energy(const PairCoeffs& c, double r_eff, do
 // a where the mask is not 0, else b, per component. Masks are 0 or 1 of the arithmetic's own type: GCC 12
 // does not vectorise a loop with bool or int masks among doubles ("no vectype").
 template <class Real>
-KOKKOS_INLINE_FUNCTION Vec3T<Real> select(Real mask, Vec3T<Real> a, Vec3T<Real> b) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<Real> select(Real mask, Vec3T<Real> a, Vec3T<Real> b) {
   return {mask != Real(0) ? a.x : b.x, mask != Real(0) ? a.y : b.y, mask != Real(0) ? a.z : b.z};
 }
 
@@ -68,7 +70,7 @@ KOKKOS_INLINE_FUNCTION Vec3T<Real> select(Real mask, Vec3T<Real> a, Vec3T<Real> 
 // ξ is first rotated onto the current tangent plane (magnitude kept), then advanced by vt·dt, and capped at
 // ξs,max when sliding. Returns the force on particle i.
 template <class Real>
-KOKKOS_INLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn, Real delta, Vec3T<Real> n,
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn, Real delta, Vec3T<Real> n,
                                                     Vec3T<Real> vt, Real dt, Vec3T<Real>& xi) {
   // rotate the stored displacement onto the tangent plane, keeping its length (a zero ξ stays zero)
   const Real len0_2 = dot(xi, xi);
@@ -120,7 +122,7 @@ KOKKOS_INLINE_FUNCTION Vec3T<Real> tangential_force(const PairCoeffs& c, Real fn
 // Rolling resistance torque of Eq. 3.5 on a particle of radius r, from its unit angular velocity ω̂
 // (ω·(1/|ω|), zero when the particle does not spin; the kick-drift kernel keeps 1/|ω| per particle).
 template <class Real>
-KOKKOS_INLINE_FUNCTION Vec3T<Real> rolling_torque(const PairCoeffs& c, Real r, Real fn, Vec3T<Real> w_hat) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3T<Real> rolling_torque(const PairCoeffs& c, Real r, Real fn, Vec3T<Real> w_hat) {
   return (-static_cast<Real>(c.mu_r) * r * fn) * w_hat;
 }
 

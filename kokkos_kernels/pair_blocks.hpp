@@ -61,10 +61,17 @@ inline PairBlocks split_pair_blocks(int span, int np, int k) {
   return p;
 }
 
-inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color, int max_split = 8) {
+// If no k gives that, the finest cut (k = max_split) where it still gives every color `fallback_per_color`
+// blocks (0: no fallback): fewer blocks a thread balance the threads less well, but on the host that costs
+// less than the per-thread force copies of the scatter views (SimOptions::pair_block_split).
+inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color, int max_split = 8, int fallback_per_color = 0) {
   for (int k = 1; k <= max_split && np > 0; ++k) {
     const PairBlocks p = split_pair_blocks(span, np, k);
     if (p.blocks_of_color(p.colors - 1) >= min_per_color) return p;
+  }
+  if (fallback_per_color > 0 && np > 0 && max_split >= 1) {
+    const PairBlocks p = split_pair_blocks(span, np, max_split);
+    if (p.blocks_of_color(p.colors - 1) >= fallback_per_color) return p;
   }
   return PairBlocks{};
 }

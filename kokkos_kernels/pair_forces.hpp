@@ -30,6 +30,7 @@ struct PairForceData {
   IntView material;
   NeighborList list;  // the half list and its pair history (either layout)
   View<PairCoeffs**> coeffs;
+  bool uniform_coeffs = false;  // every entry of coeffs is coeffs(0, 0) (the chunked kernel's fast path)
   ScatterVec force, torque;
   DirectVec force_direct, torque_direct;  // the kernel's Direct variant adds through these instead
   Box box;
@@ -51,7 +52,7 @@ struct PairContact {
 // kernel below and the chunked host kernel (pair_forces_chunked.hpp): d from j to i, |d| = dist,
 // δ = R_i + R_j − dist > 0, dv = v_i − v_j; ŵ = ω/|ω| (read only with Rolling). ξ (xs) is updated in place.
 template <class Real, bool Friction, bool Rolling>
-KOKKOS_INLINE_FUNCTION PairContact<Real> pair_contact(const PairCoeffs& c, const Vec3& d, double dist, double delta,
+KOKKOS_FORCEINLINE_FUNCTION PairContact<Real> pair_contact(const PairCoeffs& c, const Vec3& d, double dist, double delta,
                                                       double ri, double rj, double mi, double mj, Vec3T<Real> dv,
                                                       Vec3T<Real> wi, Vec3T<Real> wj, Vec3T<Real> wi_hat,
                                                       Vec3T<Real> wj_hat, Real dt, Vec3T<Real>& xs) {

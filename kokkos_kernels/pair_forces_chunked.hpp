@@ -5,10 +5,13 @@
 // divisions a contact run one lane wide, and in a settled bed they are most of a step (scene "settle",
 // 10 000 spheres: the pair kernel 80 % of the step). This kernel takes a range of rows in three passes over
 // chunks of up to kChunk touching pairs:
-//   A  (scalar) walk the rows' entries, forget the history of pairs that do not touch, and copy the inputs of
-//      those that do into the chunk, one array per quantity;
-//   B  (vector) pair_contact over the chunk: the same function as the row kernel's, inlined into a loop that
-//      GCC vectorises (8 doubles per AVX-512 instruction; contact_law.hpp is written without branches for it);
+//   A  (scalar) walk the rows' entries and keep those that touch (the separation, the radii, the row, partner
+//      and entry), without a branch on contact: it would be mispredicted half the time in a settled bed. The
+//      others go to a list whose history is forgotten;
+//   B  (vector) for each kept pair, gather the rest of its inputs from the particles' arrays (masses,
+//      material pair, velocities, spins, history: AVX-512 gathers) and evaluate pair_contact, the same
+//      function as the row kernel's, inlined into a loop that GCC vectorises (8 doubles per instruction;
+//      contact_law.hpp is written without branches for it);
 //   C  (scalar) add the results to the rows and partners in the row kernel's order, and store the histories.
 // The arithmetic of every contact and the order of every sum are the row kernel's, so on one thread the
 // forces, torques and histories are the same bit for bit (tests/dem/test_pair_kernels.cpp).
@@ -25,21 +28,18 @@ namespace sievelab {
 
 constexpr int kChunk = 64;
 
-// The inputs and outputs of pass B, one array per quantity (structure of arrays: unit-stride vector loads).
+// What pass A keeps of a chunk's touching pairs and pass B leaves for pass C, one array per quantity
+// (structure of arrays: unit-stride vector loads and stores).
 template <class Real>
 struct PairChunk {
-  int n = 0;
-  int row[kChunk], partner[kChunk], entry[kChunk];
-  double dx[kChunk], dy[kChunk], dz[kChunk], ri[kChunk], rj[kChunk], mi[kChunk], mj[kChunk];
-  double e_eff[kChunk], shear_ratio[kChunk], gamma_n[kChunk], mu_s[kChunk], mu_r[kChunk];
-  int damping[kChunk];
-  Real dvx[kChunk], dvy[kChunk], dvz[kChunk];
-  Real wix[kChunk], wiy[kChunk], wiz[kChunk], wjx[kChunk], wjy[kChunk], wjz[kChunk];
-  Real hix[kChunk], hiy[kChunk], hiz[kChunk], hjx[kChunk], hjy[kChunk], hjz[kChunk];  // ŵ_i, ŵ_j
-  Real xsx[kChunk], xsy[kChunk], xsz[kChunk];  // ξ in, ξ out
+  // (the counts of touching pairs and of pairs whose history is to be forgotten are the caller's locals:
+  // kept here, they would go through memory at every entry)
+  int row[kChunk], partner[kChunk], entry[kChunk], gone[kChunk];
+  double dx[kChunk], dy[kChunk], dz[kChunk], ri[kChunk], rj[kChunk];
+  double delta[kChunk], dmin[kChunk], ratio[kChunk];  // (delta holds R_i + R_j until pass B)
+  Real xsx[kChunk], xsy[kChunk], xsz[kChunk];         // ξ after the step
   Real fx[kChunk], fy[kChunk], fz[kChunk], tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk],
       tjz[kChunk];
-  double delta[kChunk], dmin[kChunk], ratio[kChunk];
 };
 
 template <class Real, bool Direct = false>
@@ -65,6 +65,7 @@ struct PairForceChunkedKernel : PairForceKernelT<Real, Direct> {
   template <bool Friction, bool Rolling>
   void rows(TagPair<Friction, Rolling>, const int begin, const int end, double& max_ratio) const {
     PairChunk<Real> c;
+    int n = 0, ngone = 0;
     RowSums sums;
     const auto& list = this->list;
     const int step = list.stride();
@@ -72,51 +73,33 @@ struct PairForceChunkedKernel : PairForceKernelT<Real, Direct> {
       const int count = list.nnum(i);
       if (count == 0) continue;
       const Vec3 xi = load(this->x, i);
-      const double ri = this->radius(i), mi = this->mass(i);
-      const int mat_i = this->material(i);
-      const V vi = convert<Real>(load(this->v, i));
-      const V wi = convert<Real>(load(this->w, i));
-      const V wi_hat = static_cast<Real>(this->w_inv_norm(i)) * wi;
+      const double ri = this->radius(i);
       const int e0 = list.first(i);
-      for (int s = 0; s < count; ++s) {  // pass A
+      for (int s = 0; s < count; ++s) {  // pass A, without a branch on contact (it would be mispredicted)
+        if (n == kChunk) n = flush<Friction, Rolling>(c, n, sums, max_ratio);
+        if (ngone == kChunk) ngone = forget_gone(c, ngone);
         const int e = e0 + s * step;
         const int j = list.neigh(e);
         const Vec3 d = this->box.min_image(xi - load(this->x, j));  // from j to i
         const double rj = this->radius(j);
         const double rsum = ri + rj;
-        if (dot(d, d) >= rsum * rsum) {
-          if (Friction) forget_history(list.hist, e);
-          continue;
-        }
-        if (c.n == kChunk) flush<Friction, Rolling>(c, sums, max_ratio);
-        const int k = c.n++;
+        const int touching = dot(d, d) < rsum * rsum ? 1 : 0;
+        const int k = n;
         c.row[k] = i;
         c.partner[k] = j;
         c.entry[k] = e;
         c.dx[k] = d.x, c.dy[k] = d.y, c.dz[k] = d.z;
-        c.ri[k] = ri, c.rj[k] = rj, c.mi[k] = mi, c.mj[k] = this->mass(j);
-        const PairCoeffs pc = this->coeffs(mat_i, this->material(j));
-        c.e_eff[k] = pc.e_eff, c.shear_ratio[k] = pc.shear_ratio, c.gamma_n[k] = pc.gamma_n;
-        c.mu_s[k] = pc.mu_s, c.mu_r[k] = pc.mu_r, c.damping[k] = pc.damping;
-        const V dv = vi - convert<Real>(load(this->v, j));
-        c.dvx[k] = dv.x, c.dvy[k] = dv.y, c.dvz[k] = dv.z;
-        const V wj = convert<Real>(load(this->w, j));
-        c.wix[k] = wi.x, c.wiy[k] = wi.y, c.wiz[k] = wi.z;
-        c.wjx[k] = wj.x, c.wjy[k] = wj.y, c.wjz[k] = wj.z;
-        if (Rolling) {
-          const V wj_hat = static_cast<Real>(this->w_inv_norm(j)) * wj;
-          c.hix[k] = wi_hat.x, c.hiy[k] = wi_hat.y, c.hiz[k] = wi_hat.z;
-          c.hjx[k] = wj_hat.x, c.hjy[k] = wj_hat.y, c.hjz[k] = wj_hat.z;
-        }
-        if (Friction) {
-          const V xs = convert<Real>(load(list.hist, e));
-          c.xsx[k] = xs.x, c.xsy[k] = xs.y, c.xsz[k] = xs.z;
-        }
+        c.ri[k] = ri, c.rj[k] = rj;
         c.delta[k] = rsum;  // (pass B takes the distance off)
-        c.dmin[k] = 2.0 * (ri < rj ? ri : rj);
+        n += touching;      // kept if touching, else overwritten by the next entry
+        if (Friction) {
+          c.gone[ngone] = e;
+          ngone += 1 - touching;
+        }
       }
     }
-    flush<Friction, Rolling>(c, sums, max_ratio);
+    flush<Friction, Rolling>(c, n, sums, max_ratio);
+    forget_gone(c, ngone);
     add_row(sums);
   }
 
@@ -129,33 +112,56 @@ struct PairForceChunkedKernel : PairForceKernelT<Real, Direct> {
     add_to(ta, sums.row, convert<double>(sums.t));
   }
 
-  // Passes B and C over the chunk; empties it.
-  template <bool Friction, bool Rolling>
-  void flush(PairChunk<Real>& c, RowSums& sums, double& max_ratio) const {
-    const int n = c.n;
+  // The pairs listed but not touching forget their history (written only where there is one to forget).
+  int forget_gone(const PairChunk<Real>& c, const int ngone) const {
+    for (int g = 0; g < ngone; ++g) forget_history(this->list.hist, c.gone[g]);
+    return 0;
+  }
+
+  // Pass B over the chunk's n pairs. OneMaterial: every material pair has the same coefficients (a scene of
+  // one material), the same in every lane: no gathers of them.
+  template <bool Friction, bool Rolling, bool OneMaterial>
+  void evaluate(PairChunk<Real>& c, const int n) const {
+    const PairCoeffs only = this->coeffs(0, 0);
     const Real dt = static_cast<Real>(this->dt);
     SIEVELAB_VECTOR_LOOP
-    for (int k = 0; k < n; ++k) {  // pass B
+    for (int k = 0; k < n; ++k) {  // pass B: the inputs gathered from the particles' arrays, then the law
+      const int i = c.row[k], j = c.partner[k];
       const Vec3 d{c.dx[k], c.dy[k], c.dz[k]};
       const double dist = Kokkos::Experimental::sqrt(dot(d, d));
       const double delta = c.delta[k] - dist;
+      const double ri = c.ri[k], rj = c.rj[k];
+      const double dmin = 2.0 * (ri < rj ? ri : rj);
       c.delta[k] = delta;
-      c.ratio[k] = delta / c.dmin[k];
+      c.dmin[k] = dmin;
+      c.ratio[k] = delta / dmin;
+      // (field by field: GCC gathers named fields, not the copy of a whole struct)
+      const PairCoeffs* pp = OneMaterial ? &only : &this->coeffs(this->material(i), this->material(j));
       PairCoeffs pc;
-      pc.e_eff = c.e_eff[k], pc.shear_ratio = c.shear_ratio[k], pc.gamma_n = c.gamma_n[k];
-      pc.mu_s = c.mu_s[k], pc.mu_r = c.mu_r[k], pc.damping = c.damping[k];
-      V xs{c.xsx[k], c.xsy[k], c.xsz[k]};
-      const V wi{c.wix[k], c.wiy[k], c.wiz[k]}, wj{c.wjx[k], c.wjy[k], c.wjz[k]};
-      const V wi_hat = Rolling ? V{c.hix[k], c.hiy[k], c.hiz[k]} : wi;
-      const V wj_hat = Rolling ? V{c.hjx[k], c.hjy[k], c.hjz[k]} : wj;
+      pc.e_eff = pp->e_eff, pc.shear_ratio = pp->shear_ratio, pc.gamma_n = pp->gamma_n;
+      pc.mu_s = pp->mu_s, pc.mu_r = pp->mu_r, pc.damping = pp->damping;
+      V xs{0, 0, 0};
+      if (Friction) xs = convert<Real>(load(this->list.hist, c.entry[k]));
+      const V wi = convert<Real>(load(this->w, i)), wj = convert<Real>(load(this->w, j));
+      const V wi_hat = Rolling ? static_cast<Real>(this->w_inv_norm(i)) * wi : wi;
+      const V wj_hat = Rolling ? static_cast<Real>(this->w_inv_norm(j)) * wj : wj;
+      const V dv = convert<Real>(load(this->v, i)) - convert<Real>(load(this->v, j));
       const PairContact<Real> r = pair_contact<Real, Friction, Rolling>(
-          pc, d, dist, delta, c.ri[k], c.rj[k], c.mi[k], c.mj[k], V{c.dvx[k], c.dvy[k], c.dvz[k]}, wi, wj, wi_hat,
-          wj_hat, dt, xs);
+          pc, d, dist, delta, ri, rj, this->mass(i), this->mass(j), dv, wi, wj, wi_hat, wj_hat, dt, xs);
       c.xsx[k] = xs.x, c.xsy[k] = xs.y, c.xsz[k] = xs.z;
       c.fx[k] = r.f.x, c.fy[k] = r.f.y, c.fz[k] = r.f.z;
       c.tix[k] = r.ti.x, c.tiy[k] = r.ti.y, c.tiz[k] = r.ti.z;
       c.tjx[k] = r.tj.x, c.tjy[k] = r.tj.y, c.tjz[k] = r.tj.z;
     }
+  }
+
+  // Passes B and C over the chunk's n pairs; returns the count of the emptied chunk.
+  template <bool Friction, bool Rolling>
+  int flush(PairChunk<Real>& c, const int n, RowSums& sums, double& max_ratio) const {
+    if (this->uniform_coeffs)
+      evaluate<Friction, Rolling, true>(c, n);
+    else
+      evaluate<Friction, Rolling, false>(c, n);
     auto fa = Base::access(this->force, this->force_direct);
     auto ta = Base::access(this->torque, this->torque_direct);
     for (int k = 0; k < n; ++k) {  // pass C
@@ -173,7 +179,7 @@ struct PairForceChunkedKernel : PairForceKernelT<Real, Direct> {
       add_to(ta, j, convert<double>(V{c.tjx[k], c.tjy[k], c.tjz[k]}));
       if (Friction) store(this->list.hist, c.entry[k], convert<double>(V{c.xsx[k], c.xsy[k], c.xsz[k]}));
     }
-    c.n = 0;
+    return 0;
   }
 };
 

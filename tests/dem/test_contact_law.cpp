@@ -16,7 +16,7 @@ PairCoeffs coeffs(double E, double s, double g, double mus, double mur, DampingL
   c.gamma_n = g;
   c.mu_s = mus;
   c.mu_r = mur;
-  c.damping = static_cast<int>(law);
+  c.damping = static_cast<double>(law);
   return c;
 }
 }  // namespace

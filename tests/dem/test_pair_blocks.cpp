@@ -125,6 +125,11 @@ TEST(PairBlocks, PlanTakesTheFewestColorsThatKeepThreadsBusy) {
   EXPECT_EQ(five.block, 250);
   EXPECT_EQ(five.blocks_of_color(4), 8);
   EXPECT_EQ(plan_pair_blocks(999, 10000, 100).blocks, 0);  // no k up to 8 gives 100 a color
+  // no k up to 4 gives 100 a color: the fallback takes k = 4 where it gives at least that many a color
+  const PairBlocks fallback = plan_pair_blocks(999, 10000, 100, 4, 8);
+  EXPECT_EQ(fallback.colors, 5);
+  EXPECT_EQ(fallback.block, 250);
+  EXPECT_EQ(plan_pair_blocks(999, 10000, 100, 4, 9).blocks, 0);  // k = 4 gives 8 a color, not 9
   for (int k = 1; k <= 8; ++k) EXPECT_GT(k * split_pair_blocks(997, 5000, k).block, 997);
 }
 

@@ -28,7 +28,8 @@ constexpr bool kOneThread = std::is_same<ExecSpace, Kokkos::Serial>::value;
 // 3000 random spheres of radii 0.25-1 mm, and (`big`) three of 4.5 mm, in a box periodic in x and y, overlapping where
 // they fall; three materials: "a" and "b" (Tsuji damping, friction, rolling), "c" (Brilliantov damping with a,
 // frictionless with b).
-SystemSpec mixed_bed(bool friction, bool big) {
+// one_material: every sphere of "a" (the kernel's path for a table of equal coefficients).
+SystemSpec mixed_bed(bool friction, bool big, bool one_material = false) {
   Props p;
   const double side = 0.025;
   SystemSpec s;
@@ -51,6 +52,7 @@ SystemSpec mixed_bed(bool friction, bool big) {
     q.v = {vel(rng), vel(rng), vel(rng)};
     q.w = {vel(rng) * 300, vel(rng) * 300, vel(rng) * 300};
     q.material = mat(rng);
+    if (one_material) q.material = a;
     s.add_particle(q);
   }
   return s;
@@ -102,10 +104,19 @@ int longest_row(const Simulation& sim) {
   return m;
 }
 
-void expect_kernels_agree(bool friction, int pair_blocks) {
+void expect_kernels_agree(bool friction, int pair_blocks, bool one_material = false) {
   if (!kHost) GTEST_SKIP() << "GPU backends run the row kernel only";
   // (the large spheres make cells so large that the list gives no blocks: the blocks run without them)
-  const SystemSpec bed = mixed_bed(friction, pair_blocks == 0);
+  SystemSpec bed = mixed_bed(friction, pair_blocks == 0, one_material);
+  if (one_material) {  // a table of one material: every pair has the default law
+    SystemSpec one;
+    one.box = bed.box;
+    one.gravity = bed.gravity;
+    one.materials.add(bed.materials.material(0));
+    one.materials.set_default(bed.materials.law(0, 0));
+    one.particles = bed.particles;
+    bed = one;
+  }
   SimOptions row_opt = options(0), chunk_opt = options(1);
   row_opt.pair_blocks = chunk_opt.pair_blocks = pair_blocks;
   Simulation rows(bed, row_opt), chunks(bed, chunk_opt);
@@ -139,5 +150,6 @@ void expect_kernels_agree(bool friction, int pair_blocks) {
 
 TEST(PairKernels, ChunkedEqualsRowKernelWithFrictionAndRolling) { expect_kernels_agree(true, 0); }
 TEST(PairKernels, ChunkedEqualsRowKernelFrictionless) { expect_kernels_agree(false, 0); }
+TEST(PairKernels, ChunkedEqualsRowKernelOneMaterial) { expect_kernels_agree(true, 0, true); }
 // the blocks of rows of pair_blocks.hpp run the chunked kernel over each block
 TEST(PairKernels, ChunkedEqualsRowKernelInBlocks) { expect_kernels_agree(true, 1); }
