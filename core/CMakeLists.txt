@@ -39,8 +39,10 @@ endif()
 # contraction into FMA either, so that the vector loop and the row kernel round alike and give the same
 # forces bit for bit (with contraction the two differ in the last bits; the chunked kernel without FMA was
 # still 1.5x the row kernel with it: settled 10k bed, Serial, 2026-12-21).
+# The kick-drift (simulation_step.cpp) likewise, and its loop is an `omp simd` one (integrate.hpp).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+  set_property(SOURCE simulation.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-trapping-math -ffp-contract=off)
+  set_property(SOURCE simulation_step.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-trapping-math -fopenmp-simd)
 endif()
 
 if(SIEVELAB_ENABLE_SUPERELLIPSE)

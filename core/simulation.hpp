@@ -74,6 +74,9 @@ struct SimOptions {
   // (kokkos_kernels/pair_forces_chunked.hpp; the same forces, bit for bit on one thread). −1 or 1: chunked
   // on the host; 0: the row kernel, one contact after the other (GPUs always run that one).
   int pair_chunks = -1;
+  // Host backends: the kick-drift over blocks of rows in a vectorised loop (kokkos_kernels/integrate.hpp,
+  // KickDriftChunked; the same numbers bit for bit). −1 or 1: on the host; 0: a row at a time.
+  int kick_drift_chunks = -1;
 };
 
 // A scene a batched world took out (SimOptions::retire_failed_scenes): when, and the error it would have

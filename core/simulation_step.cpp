@@ -6,6 +6,7 @@
 // simulation.cpp, keep the contraction.
 #include "core/simulation.hpp"
 #include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/integrate_chunked.hpp"
 #include "kokkos_kernels/reduce_to_device.hpp"
 
 namespace sievelab {
@@ -28,6 +29,14 @@ void Simulation::step(long n) {
     // step's force kernels left (checked here, one kick-drift late, so that no launch waits on them).
     const View<StepMonitor> mon_dev(&flags_.data()->mon);  // member addresses: nothing is read on the host
     auto run = [&](auto tag) {
+      if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible) {
+        if (opt_.kick_drift_chunks != 0) {  // the host's vectorised launch (integrate.hpp)
+          reduce_to_device("sievelab::kick_drift_chunked",
+                           Kokkos::RangePolicy<ExecSpace, decltype(tag)>(0, KickDriftChunked::items(np_)),
+                           KickDriftChunked{kd, np_}, mon_dev);
+          return;
+        }
+      }
       reduce_to_device("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace, decltype(tag)>(0, np_), kd, mon_dev);
     };
     if (ip.closing_kick) {

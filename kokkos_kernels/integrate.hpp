@@ -53,8 +53,15 @@ struct KickDriftKernel {
   // so reading as it writes would reload every value after every store. The two run-time switches are tags
   // (the closing kick is on for every step but a call's first; rotation is locked in the friction tests).
   template <bool ClosingKick, bool LockRotation>
-  KOKKOS_INLINE_FUNCTION void operator()(TagKickDrift<ClosingKick, LockRotation>, const int i,
+  KOKKOS_INLINE_FUNCTION void operator()(TagKickDrift<ClosingKick, LockRotation> tag, const int i,
                                          StepMonitor& mon) const {
+    monitor(i, row(tag, i), mon);
+  }
+
+  // The row's update; returns its squared displacement since the build. Without branches (the host's
+  // chunked launch, KickDriftChunked, vectorises a loop over rows of it).
+  template <bool ClosingKick, bool LockRotation>
+  KOKKOS_FORCEINLINE_FUNCTION double row(TagKickDrift<ClosingKick, LockRotation>, const int i) const {
     const double h = 0.5 * p.dt;
     const double im = inv_mass(i), ii = inv_inertia(i);
     double f[3], t[3], va[3], wa[3], xa[3], xb[3];
@@ -90,6 +97,11 @@ struct KickDriftKernel {
     const double w2 = LockRotation ? w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2)
                                    : wa[0] * wa[0] + wa[1] * wa[1] + wa[2] * wa[2];
     w_inv_norm(i) = w2 > 0.0 ? 1.0 / Kokkos::Experimental::sqrt(w2) : 0.0;
+    return d2;
+  }
+
+  // What row i's displacement tells the step.
+  KOKKOS_INLINE_FUNCTION void monitor(const int i, const double d2, StepMonitor& mon) const {
     // One comparison finds a non-finite row: a NaN or infinite velocity makes the new position NaN or
     // infinite, and a NaN or infinite position makes d2 NaN or infinite (x_build is finite), as does a
     // position 1e30 m from where the row was built. (One test per row instead of nine: this kernel is

@@ -14,6 +14,7 @@ add_executable(sievelab_dem_tests
   dem/test_neighbor_list.cpp
   dem/test_pair_blocks.cpp
   dem/test_pair_kernels.cpp
+  dem/test_kick_drift.cpp
   dem/test_vibrating_wall.cpp
   dem/test_settled_bed.cpp
   dem/test_input_validation.cpp

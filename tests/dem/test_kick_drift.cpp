@@ -1,0 +1,63 @@
+// The host's vectorised kick-drift (kokkos_kernels/integrate_chunked.hpp, SimOptions::kick_drift_chunks)
+// against the row-at-a-time kernel GPUs launch: every row's update is the same arithmetic (one function,
+// KickDriftKernel::row) and rows are independent, so positions, velocities and spins must agree bit for bit
+// on every host backend, over steps with rebuilds (the monitor's largest displacement decides them: a wrong
+// one shows as a different rebuild count). A work item of rows left out or run twice would show at once.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/dem/helpers.hpp"
+
+using namespace sievelab;
+using namespace sievelab::test;
+
+namespace {
+
+constexpr bool kHost = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+
+// 1500 spheres (more than five work items of 256 rows, the last one partial) falling onto a floor with
+// random velocities and spins.
+SystemSpec falling_spheres() {
+  Props p;
+  const double side = 0.02;
+  SystemSpec s;
+  s.set_box({0, 0, 0}, {side, side, 0.04}, {true, true, false});
+  s.materials.add({"m", p.density, p.E, p.poisson});
+  s.materials.set_default({DampingLaw::Tsuji, 0.3, 0.3, 0.02});
+  s.gravity = {0, 0, -9.81};
+  s.add_wall(plane_wall({0, 0, 0}, {0, 0, 1}, 0));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1), vel(-0.5, 0.5);
+  for (int i = 0; i < 1500; ++i) {
+    ParticleSpec q;
+    q.radius = 0.4e-3;
+    q.x = {side * ((i % 20) + 0.5) / 20, side * (((i / 20) % 20) + 0.5) / 20, 1e-3 + 1e-3 * (i / 400) + 1e-4 * u(rng)};
+    q.v = {vel(rng), vel(rng), vel(rng)};
+    q.w = {vel(rng) * 200, vel(rng) * 200, vel(rng) * 200};
+    s.add_particle(q);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(KickDrift, ChunkedEqualsRowByRowBitForBit) {
+  if (!kHost) GTEST_SKIP() << "GPU backends run the row kernel only";
+  const SystemSpec spec = falling_spheres();
+  SimOptions o = test_options();
+  o.kick_drift_chunks = 0;
+  Simulation rows(spec, o);
+  o.kick_drift_chunks = 1;
+  Simulation chunks(spec, o);
+  rows.step(300);
+  chunks.step(300);
+  EXPECT_GT(chunks.rebuilds(), 1);
+  EXPECT_EQ(rows.rebuilds(), chunks.rebuilds());
+  const HostSnapshot a = rows.snapshot(), b = chunks.snapshot();
+  ASSERT_EQ(a.size(), b.size());
+  long differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) differ += (a.x[i][c] != b.x[i][c]) + (a.v[i][c] != b.v[i][c]) + (a.w[i][c] != b.w[i][c]);
+  EXPECT_EQ(differ, 0) << "components of x, v, w that differ";
+}
