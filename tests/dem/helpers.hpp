@@ -1,10 +1,13 @@
 #pragma once
 // Small systems shared by the DEM tests. References are computed in the tests from closed forms, never from
 // the engine.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "core/simulation.hpp"
 
@@ -61,6 +64,23 @@ inline ParticleSpec sphere(const Props& p, std::array<double, 3> x, std::array<d
   q.v = v;
   q.radius = p.radius;
   return q;
+}
+
+// The largest |component| of per-row 3-vectors (forces, torques of a snapshot).
+inline double largest(const std::vector<std::array<double, 3>>& f) {
+  double m = 0;
+  for (const auto& r : f)
+    for (double c : r) m = std::max(m, std::fabs(c));
+  return m;
+}
+
+// Largest |a - b| over rows and components, relative to the largest |a|.
+inline double relative_difference(const std::vector<std::array<double, 3>>& a,
+                                  const std::vector<std::array<double, 3>>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
+  return d / largest(a);
 }
 
 }  // namespace sievelab::test

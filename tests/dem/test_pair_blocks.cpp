@@ -50,21 +50,6 @@ SimOptions options(int pair_blocks, int split = 0) {
   return o;
 }
 
-double largest(const std::vector<std::array<double, 3>>& f) {
-  double m = 0;
-  for (const auto& r : f)
-    for (double c : r) m = std::max(m, std::fabs(c));
-  return m;
-}
-
-// Largest |a - b| over rows and components, relative to the largest |a|.
-double relative_difference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
-  return d / largest(a);
-}
-
 // Counts the rows that two blocks of one color write (their own rows and their pairs' partners), by brute force
 // over the current list and a plan: the simulation's own, or the cut of its list for a given k (k + 1 colors).
 void expect_disjoint_blocks(const Simulation& sim, PairBlocks plan) {

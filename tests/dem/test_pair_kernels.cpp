@@ -66,21 +66,6 @@ SimOptions options(int chunks) {
   return o;
 }
 
-double largest(const std::vector<std::array<double, 3>>& f) {
-  double m = 0;
-  for (const auto& r : f)
-    for (double c : r) m = std::max(m, std::fabs(c));
-  return m;
-}
-
-// Largest |a - b| over rows and components, relative to the largest |a|.
-double relative_difference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
-  return d / largest(a);
-}
-
 // Serial: equal bit for bit. OpenMP: within `bound` of the largest value.
 void expect_same(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b,
                  double bound, const char* what) {
