@@ -592,10 +592,17 @@ bool Simulation::use_pair_blocks() {
   if (!pair_blocks_planned_) {
     const int per_color = opt_.pair_blocks > 0 ? 2 : 4 * ExecSpace::concurrency();
     const int span = max_pair_span(list_, np_);
-    pair_blocks_ = opt_.pair_block_split > 0 ? split_pair_blocks(span, np_, opt_.pair_block_split)
-                                             : plan_pair_blocks(span, np_, per_color, kMaxPairBlockSplit,
-                                                                std::min(per_color, ExecSpace::concurrency()));
-    if (pair_blocks_.blocks_of_color(pair_blocks_.colors - 1) < 1) pair_blocks_ = PairBlocks{};
+    const int regions = opt_.pair_regions > 0 ? opt_.pair_regions
+                        : opt_.pair_regions < 0 && opt_.pair_block_split == 0 && ExecSpace::concurrency() > 1
+                            ? ExecSpace::concurrency()
+                            : 0;
+    pair_blocks_ = regions > 0 ? plan_pair_regions(list_, np_, span, regions) : PairBlocks{};
+    if (pair_blocks_.regions == 0) {
+      pair_blocks_ = opt_.pair_block_split > 0 ? split_pair_blocks(span, np_, opt_.pair_block_split)
+                                               : plan_pair_blocks(span, np_, per_color, kMaxPairBlockSplit,
+                                                                  std::min(per_color, ExecSpace::concurrency()));
+      if (pair_blocks_.blocks_of_color(pair_blocks_.colors - 1) < 1) pair_blocks_ = PairBlocks{};
+    }
     pair_blocks_planned_ = true;
   }
   return pair_blocks_.blocks > 0;

@@ -63,6 +63,10 @@ struct SimOptions {
   // 18.1–18.7 against 16.7–17.5, with 0.6–0.8 MB less peak RSS (2026-12-21, bench_settle 10000 30000
   // blocksplit=4 against pairblocks=0, two runs each, interleaved), hence k up to 4 by default.
   int pair_block_split = 0;
+  // Pair blocks on several threads: −1 one region of rows a thread, interiors and edges in two launches
+  // (plan_pair_regions, pair_blocks.hpp), where the list allows it and no pair_block_split is given; 0 colors
+  // of blocks only; N > 0: N regions (tests: regions on one thread). The forces are the same within round-off.
+  int pair_regions = -1;
   // The wall kernel visits only the rows that may touch a wall before their next rebuild (find_wall_rows,
   // walls.hpp); true: every row, as it did before (for tests and benchmarks; the forces are the same).
   bool walls_visit_every_row = false;
@@ -190,7 +194,8 @@ class Simulation {
   // Rows per block of the current list's pair forces when they run in blocks (SimOptions::pair_blocks),
   // 0 when they go through the scatter views, −1 before the first force evaluation on this list.
   int pair_block_rows() const { return pair_blocks_planned_ ? (pair_blocks_.blocks > 0 ? pair_blocks_.block : 0) : -1; }
-  int pair_block_colors() const { return pair_blocks_.colors; }  // (blocks b and b' run together if b ≡ b' mod this)
+  int pair_block_colors() const { return pair_blocks_.colors; }
+  const PairBlocks& pair_block_plan() const { return pair_blocks_; }  // (for tests)  // (blocks b and b' run together if b ≡ b' mod this)
   long force_evaluations_in_blocks() const { return block_evaluations_; }  // since construction
   // Rows the wall kernel visits for the current lists (−1 before the first force evaluation on them).
   int wall_rows() const { return wall_rows_valid_ ? nwall_rows_ : -1; }

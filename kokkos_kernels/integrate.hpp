@@ -100,13 +100,15 @@ struct KickDriftKernel {
     return d2;
   }
 
+  static constexpr double kFiniteDisp2 = 1e60;  // a larger squared displacement is a non-finite row
+
   // What row i's displacement tells the step.
   KOKKOS_INLINE_FUNCTION void monitor(const int i, const double d2, StepMonitor& mon) const {
     // One comparison finds a non-finite row: a NaN or infinite velocity makes the new position NaN or
     // infinite, and a NaN or infinite position makes d2 NaN or infinite (x_build is finite), as does a
     // position 1e30 m from where the row was built. (One test per row instead of nine: this kernel is
     // bound by its instruction count on a CPU.)
-    const bool bad = !(d2 <= 1e60);
+    const bool bad = !(d2 <= kFiniteDisp2);
     if (d2 > mon.max_disp2) mon.max_disp2 = d2;
     if (d2 > p.join_skin2) moved(scene(i)) = 1;  // every writer writes 1
     if (bad) mon.nonfinite += 1;

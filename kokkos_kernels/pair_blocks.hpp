@@ -19,6 +19,8 @@
 // round-off: the cell sort fills a cell in the threads' order, so the rows themselves vary). A list with a long pair (a periodic z axis, a
 // scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then.
 #include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <vector>
 
 #include "kokkos_kernels/neighbor_list.hpp"
 
@@ -48,6 +50,11 @@ struct PairBlocks {
   int blocks = 0;
   int colors = 2;
   int blocks_of_color(int color) const { return (blocks - color + colors - 1) / colors; }
+  // Regions instead (plan_pair_regions; 0: none): `regions` contiguous runs of rows, one a thread, each a
+  // head and a tail, run in two launches; bounds(2 t), bounds(2 t + 1), bounds(2 t + 2) bound region t's
+  // head and tail.
+  int regions = 0;
+  Kokkos::View<int*, Kokkos::HostSpace> bounds;
 };
 
 // The fewest colors (k + 1, k ≤ max_split; blocks of ⌈(span + 1)/k⌉ rows) for which every color has at
@@ -76,6 +83,73 @@ inline PairBlocks plan_pair_blocks(int span, int np, int min_per_color, int max_
   return PairBlocks{};
 }
 
+// How much work a row gives the pair kernel, in units of one list entry: a row's visit costs about a quarter
+// of an entry's (its entries are gathered and tested in one loop, pair_forces_chunked.hpp).
+constexpr long kPairRowWeight = 1, kPairEntryWeight = 4;
+
+// Two launches instead of colors, for a few threads and a long list (Simulation::use_pair_blocks): thread t
+// takes one contiguous region of rows [e(t−1), e(t)), of equal work by the list's entries (the contacts of a
+// bed on a floor gather in the lower rows, sorted by cell, z slowest), and runs it in two parts: a head
+// [e(t−1), s(t)) in the first launch and a tail [s(t), e(t)) in the second. Pairs reach at most `span` rows
+// on (j − i ≤ span), so
+//  - a head writes rows below s(t) + span ≤ e(t): inside its region, apart from the other heads;
+//  - a tail writes rows in [s(t), e(t) + span), apart from the next tail if s(t + 1) ≥ e(t) + span.
+// A tail must therefore hold at least its region's last `span` rows (its edge, whose pairs cross into the
+// next region; the last region has none), and each thread's tail is given the same work, that of the
+// heaviest edge: both launches then load the threads alike. Against colors of blocks: two launches a step
+// instead of k + 1, and each thread's rows one run, as in the kick-drift's static split (so they stay in
+// its cache). Returns a plan with regions = 0 where the rows are too few for that (a region must hold its
+// edge and the next tail's distance: about 2·span rows and more).
+inline PairBlocks plan_pair_regions(const NeighborList& list, int np, int span, int regions) {
+  PairBlocks p;
+  if (regions < 1 || np <= 0 || span < 0 || static_cast<long>(regions) * 2 * span >= np) return p;
+  std::vector<long> below(np + 1, 0);  // below[i]: the work of rows [0, i)
+  for (int i = 0; i < np; ++i) below[i + 1] = below[i] + kPairRowWeight + kPairEntryWeight * list.nnum(i);
+  const long total = below[np];
+  std::vector<int> ends(regions), starts(regions);
+  for (int t = 0; t + 1 < regions; ++t)  // the first row with t + 1 regions' worth of work below it
+    ends[t] = static_cast<int>(std::lower_bound(below.begin(), below.end(), total * (t + 1) / regions) - below.begin());
+  ends[regions - 1] = np;
+  long tail = 0;  // the heaviest edge
+  for (int t = 0; t + 1 < regions; ++t) {
+    if (ends[t] < span) return p;
+    tail = std::max(tail, below[ends[t]] - below[ends[t] - span]);
+  }
+  for (int t = 0; t < regions; ++t) {
+    // the tail: the latest start with at least `tail` work in [s, e), and at least the edge
+    const long limit = below[ends[t]] - tail;
+    int start = static_cast<int>(std::upper_bound(below.begin(), below.begin() + ends[t] + 1, limit) - below.begin()) - 1;
+    if (t + 1 < regions) start = std::min(start, ends[t] - span);
+    const int begin = t == 0 ? 0 : ends[t - 1];
+    if (start < begin || (t > 0 && start < ends[t - 1] + span)) return p;  // no room for the tails apart
+    starts[t] = start;
+  }
+  p.regions = regions;
+  p.colors = 2;
+  p.blocks = regions;
+  p.block = np / regions;  // (nominal, for reports)
+  p.bounds = Kokkos::View<int*, Kokkos::HostSpace>("pair_regions", 2 * regions + 1);
+  for (int t = 0; t < regions; ++t) {
+    p.bounds(2 * t) = t == 0 ? 0 : ends[t - 1];
+    p.bounds(2 * t + 1) = starts[t];
+  }
+  p.bounds(2 * regions) = np;
+  return p;
+}
+
+// Runs region t's head (phase 0) or tail (phase 1): rows [bounds(2 t + phase), bounds(2 t + phase + 1)).
+template <class Kernel>
+struct RegionRows {
+  using value_type = double;
+  Kernel k;
+  const int* bounds;
+  int phase;
+  template <class Tag>
+  KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int t, double& m) const {
+    k.rows(tag, bounds[2 * t + phase], bounds[2 * t + phase + 1], m);
+  }
+};
+
 // Runs the rows of the blocks of one color: block 2 b + color for b in [0, blocks_of_color).
 template <class Kernel>
 struct BlockRowsOfColor {
@@ -98,6 +172,15 @@ struct BlockRowsOfColor {
 template <class T, class Kernel>
 double run_pair_blocks(const char* name, const Kernel& kernel, const PairBlocks& p, int np) {
   double r = 0.0;  // (an empty color reduces to the lowest double)
+  if (p.regions > 0) {  // a thread a region (static: item t to thread t), heads then tails
+    for (int phase = 0; phase < 2; ++phase) {
+      double m = 0.0;
+      Kokkos::parallel_reduce(name, Kokkos::RangePolicy<ExecSpace, T, Kokkos::Schedule<Kokkos::Static>>(0, p.regions),
+                              RegionRows<Kernel>{kernel, p.bounds.data(), phase}, Kokkos::Max<double>(m));
+      if (m > r) r = m;
+    }
+    return r;
+  }
   for (int color = 0; color < p.colors; ++color) {
     double m = 0.0;
     Kokkos::parallel_reduce(

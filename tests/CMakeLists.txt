@@ -32,11 +32,17 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_mixed
                      TEST_PREFIX mixed. PROPERTIES LABELS "dem;mixed" ENVIRONMENT SIEVELAB_TEST_PRECISION=mixed)
 # The many-particle tests once more with the pair forces in blocks of rows (SimOptions::pair_blocks = 1), the
-# path OpenMP takes by default; not the bit-for-bit batch test (a scene's blocks fall differently in a batch).
+# path OpenMP takes where regions do not fit; not the bit-for-bit batch test (a scene's blocks fall differently in a batch).
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_blocks
                      TEST_PREFIX blocks.
                      TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairBlocks.*:PairKernels.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
                      PROPERTIES LABELS "dem;blocks" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=1)
+# And in two regions of rows (SimOptions::pair_regions = 2, the path OpenMP takes by default where the list
+# allows it; on Serial the two run one after the other).
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_regions
+                     TEST_PREFIX regions.
+                     TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairKernels.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
+                     PROPERTIES LABELS "dem;regions" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=regions)
 # The list, history and many-particle tests once more with the other layout of the neighbour list than the
 # backend's default (padded on the host, compressed on GPUs; SimOptions::compressed_list).
 if(SIEVELAB_GPU_BUILD)

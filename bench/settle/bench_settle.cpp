@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [chunks=0|1] [profile]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [chunks=0|1] [regions=-1|0|N] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
                          "    the backend's choice; the same forces)\n"
                          "  chunks=0|1: host pair forces in vectorised chunks of contacts or one contact after the other\n"
                          "    (SimOptions::pair_chunks; default: chunked on the host; the same forces)\n"
+                         "  regions=-1|0|N: pair blocks as one region of rows a thread (auto), colors only, or N regions\n"
+                         "    (SimOptions::pair_regions; the same forces within round-off)\n"
                          "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1, block_split = 0;
   bool walls_all = false, profile = false;
-  int compressed_list = -1, pair_chunks = -1;
+  int compressed_list = -1, pair_chunks = -1, pair_regions = -1;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
@@ -55,8 +57,10 @@ int main(int argc, char** argv) {
     else if (arg == "profile") profile = true;
     else if (arg == "list=padded" || arg == "list=compressed") compressed_list = arg == "list=compressed";
     else if (arg == "chunks=0" || arg == "chunks=1") pair_chunks = arg.back() - '0';
+    else if (arg.rfind("regions=", 0) == 0 && std::atoi(arg.c_str() + 8) >= -1 && std::atoi(arg.c_str() + 8) <= 64)
+      pair_regions = std::atoi(arg.c_str() + 8);
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, chunks=0|1, profile)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, chunks=0|1, regions=-1|0|N, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -68,6 +72,7 @@ int main(int argc, char** argv) {
   opt.walls_visit_every_row = walls_all;
   opt.compressed_list = compressed_list;
   opt.pair_chunks = pair_chunks;
+  opt.pair_regions = pair_regions;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -107,6 +112,8 @@ int main(int argc, char** argv) {
   j["pair_blocks_option"] = pair_blocks;
   j["pair_block_split_option"] = block_split;
   j["pair_chunks_option"] = pair_chunks;
+  j["pair_regions_option"] = pair_regions;
+  j["pair_regions_last"] = sim.pair_block_plan().regions;
   j["pair_block_colors_last"] = sim.pair_block_colors();
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";
   j["box_side_m"] = sp.side;

@@ -22,11 +22,13 @@ inline SimOptions test_options() {
   const char* p = std::getenv("SIEVELAB_TEST_PRECISION");
   if (p && std::strcmp(p, "mixed") == 0) o.precision = Precision::Mixed;
   else if (p && std::strcmp(p, "double") != 0) throw std::runtime_error("SIEVELAB_TEST_PRECISION must be double or mixed");
-  // SIEVELAB_TEST_PAIR_BLOCKS=1: the pair forces in blocks of rows wherever the list allows it, also on Serial
-  // (SimOptions::pair_blocks; tests/CMakeLists.txt runs the many-particle tests so a second time)
+  // SIEVELAB_TEST_PAIR_BLOCKS=1: the pair forces in colors of blocks of rows wherever the list allows it, also
+  // on Serial; =regions: in two regions of rows (SimOptions::pair_blocks, pair_regions; tests/CMakeLists.txt
+  // runs the many-particle tests so a second and a third time)
   const char* b = std::getenv("SIEVELAB_TEST_PAIR_BLOCKS");
-  if (b && std::strcmp(b, "1") == 0) o.pair_blocks = 1;
-  else if (b && std::strcmp(b, "0") != 0) throw std::runtime_error("SIEVELAB_TEST_PAIR_BLOCKS must be 0 or 1");
+  if (b && std::strcmp(b, "1") == 0) o.pair_blocks = 1, o.pair_regions = 0;
+  else if (b && std::strcmp(b, "regions") == 0) o.pair_blocks = 1, o.pair_regions = 2;
+  else if (b && std::strcmp(b, "0") != 0) throw std::runtime_error("SIEVELAB_TEST_PAIR_BLOCKS must be 0, 1 or regions");
   // SIEVELAB_TEST_LIST_LAYOUT=padded|compressed: the neighbour list's layout instead of the backend's choice
   // (SimOptions::compressed_list; tests/CMakeLists.txt runs the list and many-particle tests with the other one)
   const char* l = std::getenv("SIEVELAB_TEST_LIST_LAYOUT");

@@ -16,7 +16,7 @@ namespace {
 
 constexpr bool kHost = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 
-// 1500 spheres (more than five work items of 256 rows, the last one partial) falling onto a floor with
+// 1500 spheres (eleven work items of 128 rows and a partial one) falling onto a floor with
 // random velocities and spins.
 SystemSpec falling_spheres() {
   Props p;
@@ -42,10 +42,11 @@ SystemSpec falling_spheres() {
 
 }  // namespace
 
-TEST(KickDrift, ChunkedEqualsRowByRowBitForBit) {
-  if (!kHost) GTEST_SKIP() << "GPU backends run the row kernel only";
+namespace {
+void expect_chunked_equals_rows(bool lock_rotation) {
   const SystemSpec spec = falling_spheres();
   SimOptions o = test_options();
+  o.lock_rotation = lock_rotation;
   o.kick_drift_chunks = 0;
   Simulation rows(spec, o);
   o.kick_drift_chunks = 1;
@@ -56,8 +57,17 @@ TEST(KickDrift, ChunkedEqualsRowByRowBitForBit) {
   EXPECT_EQ(rows.rebuilds(), chunks.rebuilds());
   const HostSnapshot a = rows.snapshot(), b = chunks.snapshot();
   ASSERT_EQ(a.size(), b.size());
-  long differ = 0;
+  long differ = 0, spinning = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 3; ++c) differ += (a.x[i][c] != b.x[i][c]) + (a.v[i][c] != b.v[i][c]) + (a.w[i][c] != b.w[i][c]);
+    for (int c = 0; c < 3; ++c) {
+      differ += (a.x[i][c] != b.x[i][c]) + (a.v[i][c] != b.v[i][c]) + (a.w[i][c] != b.w[i][c]);
+      spinning += a.w[i][c] != 0.0;
+    }
   EXPECT_EQ(differ, 0) << "components of x, v, w that differ";
+  EXPECT_GT(spinning, 0);  // the spins are there to compare (locked: the initial ones, kept)
 }
+}  // namespace
+
+// (the first step of each is the one without the closing kick: both tags of each rotation switch run)
+TEST(KickDrift, ChunkedEqualsRowByRowBitForBit) { expect_chunked_equals_rows(false); }
+TEST(KickDrift, ChunkedEqualsRowByRowBitForBitWithRotationLocked) { expect_chunked_equals_rows(true); }

@@ -3,6 +3,7 @@
 //  - its safety condition, checked by brute force on a real list and on the lists of later rebuilds: no two
 //    blocks of one color write a common row (the rows of a block's pairs, both partners), so threads running
 //    one color never write the same row;
+//  - the same for the regions of a thread each (plan_pair_regions), launch by launch, and their balance;
 //  - the forces and torques (friction and rolling on) equal those of the scatter-view path within round-off
 //    (the same terms, summed in another order), after one evaluation and after 200 steps (on Serial this is
 //    what shows that every row is run exactly once: a left-out block differs by whole contact forces).
@@ -41,10 +42,11 @@ SystemSpec random_bed() {
   return s;
 }
 
-SimOptions options(int pair_blocks, int split = 0) {
+SimOptions options(int pair_blocks, int split = 0, int regions = 0) {
   SimOptions o = test_options();
   o.pair_blocks = pair_blocks;
   o.pair_block_split = split;
+  o.pair_regions = regions;
   o.max_overlap_ratio = 1e9;  // random placement overlaps
   o.dt = 1e-7;
   return o;
@@ -119,14 +121,16 @@ TEST(PairBlocks, PlanTakesTheFewestColorsThatKeepThreadsBusy) {
 }
 
 namespace {
-// (`split`: the blocks' cut, SimOptions::pair_block_split; 0: the plan's)
-void expect_forces_equal_the_scatter_path(int split) {
+// (`split`: the blocks' cut, SimOptions::pair_block_split; 0: the plan's. `regions`: SimOptions::pair_regions,
+// 0: colors of blocks only)
+void expect_forces_equal_the_scatter_path(int split, int regions = 0) {
   const SystemSpec bed = random_bed();
-  Simulation a(bed, options(0)), b(bed, options(1, split));
+  Simulation a(bed, options(0)), b(bed, options(1, split, regions));
   a.evaluate_forces();
   b.evaluate_forces();
   EXPECT_EQ(a.pair_block_rows(), 0);
   ASSERT_GT(b.pair_block_rows(), 0);
+  EXPECT_EQ(b.pair_block_plan().regions, regions);
   if (split > 0) {
     EXPECT_EQ(b.pair_block_colors(), split + 1);
   }
@@ -159,3 +163,75 @@ void expect_forces_equal_the_scatter_path(int split) {
 TEST(PairBlocks, ForcesEqualTheScatterPathWithinRoundOff) { expect_forces_equal_the_scatter_path(0); }
 // four colors (k = 3): every row still run exactly once
 TEST(PairBlocks, FinerCutForcesEqualTheScatterPathWithinRoundOff) { expect_forces_equal_the_scatter_path(3); }
+
+// Regions (plan_pair_regions): one contiguous region of rows a thread, heads in one launch, tails in the next.
+namespace {
+// Brute force over the list, as for the colors: in each launch no two regions write a common row, and every
+// row is run exactly once (in a head or a tail). Returns the work of each head and tail (pair_blocks.hpp's
+// weights) for the balance check.
+std::vector<long> expect_disjoint_regions(const Simulation& sim, const PairBlocks& plan) {
+  const int n = sim.size(), regions = plan.regions;
+  EXPECT_GT(regions, 0) << "the list should allow regions";
+  if (regions == 0) return {};
+  EXPECT_EQ(plan.bounds(0), 0);
+  EXPECT_EQ(plan.bounds(2 * regions), n);
+  const HostListRows list = host_rows(sim.neighbors(), n);
+  std::vector<std::vector<int>> owner(2, std::vector<int>(n, -1));  // owner[launch][row]: the region
+  std::vector<int> runs(n, 0);
+  std::vector<long> work(2 * regions, 0);
+  long conflicts = 0, pairs = 0;
+  for (int part = 0; part < 2 * regions; ++part) {
+    const int launch = part % 2, region = part / 2;
+    EXPECT_LE(plan.bounds(part), plan.bounds(part + 1));
+    for (int i = plan.bounds(part); i < plan.bounds(part + 1); ++i) {
+      ++runs[i];
+      auto claim = [&](int row) {
+        int& o = owner[launch][row];
+        if (o >= 0 && o != region) ++conflicts;
+        o = region;
+      };
+      claim(i);
+      work[part] += kPairRowWeight + kPairEntryWeight * (list.start[i + 1] - list.start[i]);
+      for (int e = list.start[i]; e < list.start[i + 1]; ++e, ++pairs) claim(list.partner[e]);
+    }
+  }
+  EXPECT_GT(pairs, n / 2);
+  EXPECT_EQ(conflicts, 0);
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), 1), n) << "rows run other than once";
+  return work;
+}
+}  // namespace
+
+TEST(PairRegions, RegionsWriteDisjointRowsAndShareTheWork) {
+  Simulation sim(random_bed(), options(1, 0, 2));
+  sim.evaluate_forces();
+  ASSERT_EQ(sim.pair_block_plan().regions, 2);  // the simulation's own plan
+  expect_disjoint_regions(sim, sim.pair_block_plan());
+  sim.step(200);  // and the plans of later lists
+  EXPECT_GT(sim.rebuilds(), 1);
+  expect_disjoint_regions(sim, sim.pair_block_plan());
+  const int span = max_pair_span(sim.neighbors(), sim.size());
+  ASSERT_GT(span, 0);
+  for (int regions : {2, 3}) {
+    const PairBlocks plan = plan_pair_regions(sim.neighbors(), sim.size(), span, regions);
+    const std::vector<long> work = expect_disjoint_regions(sim, plan);
+    if (work.empty()) continue;
+    // Equal work in each launch, up to the rows where the cuts fall: a region's end is placed to within one
+    // row, a tail's start likewise (one row: at most 1 + 4·(widest row) units).
+    const HostListRows list = host_rows(sim.neighbors(), sim.size());
+    int widest = 0;
+    for (int i = 0; i < sim.size(); ++i) widest = std::max(widest, list.start[i + 1] - list.start[i]);
+    const long row = kPairRowWeight + kPairEntryWeight * widest;
+    for (int launch = 0; launch < 2; ++launch) {
+      long lo = work[launch], hi = work[launch];
+      for (int t = 0; t < regions; ++t) lo = std::min(lo, work[2 * t + launch]), hi = std::max(hi, work[2 * t + launch]);
+      EXPECT_LE(hi - lo, 2 * row) << regions << " regions, launch " << launch;
+    }
+  }
+  // too few rows for the regions (each at least twice the span): no plan
+  EXPECT_EQ(plan_pair_regions(sim.neighbors(), sim.size(), span, sim.size() / (2 * span) + 1).regions, 0);
+}
+
+// The forces through regions equal the scatter path's within round-off (on Serial the two regions run one
+// after the other, which shows every row is run exactly once).
+TEST(PairRegions, ForcesEqualTheScatterPathWithinRoundOff) { expect_forces_equal_the_scatter_path(0, 2); }
