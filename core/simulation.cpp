@@ -250,9 +250,7 @@ void Simulation::upload(const SystemSpec& spec) {
   uniform_coeffs_ = true;
   for (int a = 0; a < nm; ++a)
     for (int b = 0; b < nm; ++b) {
-      const PairCoeffs &c = hcoef(a, b), &c0 = hcoef(0, 0);
-      uniform_coeffs_ = uniform_coeffs_ && c.e_eff == c0.e_eff && c.shear_ratio == c0.shear_ratio &&
-                        c.gamma_n == c0.gamma_n && c.mu_s == c0.mu_s && c.mu_r == c0.mu_r && c.damping == c0.damping;
+      uniform_coeffs_ = uniform_coeffs_ && hcoef(a, b) == hcoef(0, 0);
     }
   walls_ = View<Wall*>("walls", std::max(nwalls_, 1));
   auto hwalls = Kokkos::create_mirror_view(walls_);

@@ -20,6 +20,12 @@ struct PairCoeffs {
   double mu_s = 0;         // sliding friction
   double mu_r = 0;         // rolling friction (dimensionless, multiplies R_i, Eq. 3.5)
   double damping = 0;      // DampingLaw, as a double: the chunked pair kernel gathers it with the other fields
+
+  // Every field (Simulation: one pair table for all materials lets the chunked kernel read it once)
+  bool operator==(const PairCoeffs& o) const {
+    return e_eff == o.e_eff && shear_ratio == o.shear_ratio && gamma_n == o.gamma_n && mu_s == o.mu_s &&
+           mu_r == o.mu_r && damping == o.damping;
+  }
 };
 
 // Hertz constant K in F = K·δ^1.5 (Eq. 3.3 / 4.3): K = 2E√R̄ / (3(1−σ²)).
