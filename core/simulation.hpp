@@ -63,7 +63,7 @@ struct SimOptions {
   // 18.1–18.7 against 16.7–17.5, with 0.6–0.8 MB less peak RSS (2026-12-21, bench_settle 10000 30000
   // blocksplit=4 against pairblocks=0, two runs each, interleaved), hence k up to 4 by default.
   int pair_block_split = 0;
-  // Pair blocks on several threads: −1 one region of rows a thread, interiors and edges in two launches
+  // Pair blocks on several threads: −1 one region of rows a thread, heads and tails in two launches
   // (plan_pair_regions, pair_blocks.hpp), where the list allows it and no pair_block_split is given; 0 colors
   // of blocks only; N > 0: N regions (tests: regions on one thread). The forces are the same within round-off.
   int pair_regions = -1;
@@ -78,7 +78,7 @@ struct SimOptions {
   // (kokkos_kernels/pair_forces_chunked.hpp; the same forces, bit for bit on one thread). −1 or 1: chunked
   // on the host; 0: the row kernel, one contact after the other (GPUs always run that one).
   int pair_chunks = -1;
-  // Host backends: the kick-drift over blocks of rows in a vectorised loop (kokkos_kernels/integrate.hpp,
+  // Host backends: the kick-drift over blocks of rows in a vectorised loop (kokkos_kernels/integrate_chunked.hpp,
   // KickDriftChunked; the same numbers bit for bit). −1 or 1: on the host; 0: a row at a time.
   int kick_drift_chunks = -1;
 };
@@ -194,8 +194,8 @@ class Simulation {
   // Rows per block of the current list's pair forces when they run in blocks (SimOptions::pair_blocks),
   // 0 when they go through the scatter views, −1 before the first force evaluation on this list.
   int pair_block_rows() const { return pair_blocks_planned_ ? (pair_blocks_.blocks > 0 ? pair_blocks_.block : 0) : -1; }
-  int pair_block_colors() const { return pair_blocks_.colors; }
-  const PairBlocks& pair_block_plan() const { return pair_blocks_; }  // (for tests)  // (blocks b and b' run together if b ≡ b' mod this)
+  int pair_block_colors() const { return pair_blocks_.colors; }  // (blocks b and b' run together if b ≡ b' mod this)
+  const PairBlocks& pair_block_plan() const { return pair_blocks_; }  // (for tests)
   long force_evaluations_in_blocks() const { return block_evaluations_; }  // since construction
   // Rows the wall kernel visits for the current lists (−1 before the first force evaluation on them).
   int wall_rows() const { return wall_rows_valid_ ? nwall_rows_ : -1; }

@@ -11,10 +11,11 @@ namespace sievelab {
 // `omp simd` (GCC with -fopenmp-simd, core/CMakeLists.txt): GCC's cost model finds some of the loops below too
 // costly to vectorise; measured, they are faster.
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
-#define SIEVELAB_SIMD_LOOP _Pragma("omp simd")
+#define SIEVELAB_SIMD_LOOP(clauses) _Pragma(SIEVELAB_STRINGIFY(omp simd clauses))
 #else
-#define SIEVELAB_SIMD_LOOP
+#define SIEVELAB_SIMD_LOOP(clauses)
 #endif
+#define SIEVELAB_STRINGIFY(x) #x
 #define SIEVELAB_RESTRICT __restrict__
 
 // The update of m components of the flat arrays: KickDriftKernel::row's arithmetic, component by component;
@@ -102,7 +103,7 @@ struct KickDriftChunked {
 #pragma GCC diagnostic pop
     double* const w_inv_norm = k.w_inv_norm.data() + begin;
     double d2[kRowsPerItem];
-    SIEVELAB_SIMD_LOOP
+    SIEVELAB_SIMD_LOOP()
     for (int r = 0; r < n; ++r) {
       // row(): d2 = 0 + dd0 + dd1 + dd2 (0 + dd0 is dd0 exactly), w2 = ww0 + ww1 + ww2, left to right
       d2[r] = (dd[3 * r] + dd[3 * r + 1]) + dd[3 * r + 2];
@@ -115,9 +116,7 @@ struct KickDriftChunked {
     double largest = mon.max_disp2;
     int bad = 0, far = 0;
     const double join = p.join_skin2;
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
-#pragma omp simd reduction(max : largest) reduction(+ : bad, far)
-#endif
+    SIEVELAB_SIMD_LOOP(reduction(max : largest) reduction(+ : bad, far))
     for (int r = 0; r < n; ++r) {
       largest = d2[r] > largest ? d2[r] : largest;
       bad += !(d2[r] <= KickDriftKernel::kFiniteDisp2);

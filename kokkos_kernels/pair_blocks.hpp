@@ -120,8 +120,8 @@ inline PairBlocks plan_pair_regions(const NeighborList& list, int np, int span, 
     const long limit = below[ends[t]] - tail;
     int start = static_cast<int>(std::upper_bound(below.begin(), below.begin() + ends[t] + 1, limit) - below.begin()) - 1;
     if (t + 1 < regions) start = std::min(start, ends[t] - span);
-    const int begin = t == 0 ? 0 : ends[t - 1];
-    if (start < begin || (t > 0 && start < ends[t - 1] + span)) return p;  // no room for the tails apart
+    const int lowest = t == 0 ? 0 : ends[t - 1] + span;  // apart from the last tail's writes
+    if (start < lowest) return p;
     starts[t] = start;
   }
   p.regions = regions;

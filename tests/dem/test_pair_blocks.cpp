@@ -52,23 +52,20 @@ SimOptions options(int pair_blocks, int split = 0, int regions = 0) {
   return o;
 }
 
-// Counts the rows that two blocks of one color write (their own rows and their pairs' partners), by brute force
-// over the current list and a plan: the simulation's own, or the cut of its list for a given k (k + 1 colors).
-void expect_disjoint_blocks(const Simulation& sim, PairBlocks plan) {
-  const int block = plan.block, colors = plan.colors;
-  ASSERT_GT(block, 0) << "the list should allow blocks";
-  const int n = sim.size(), blocks = (n + block - 1) / block;
-  ASSERT_GE(blocks, 2 * colors) << "at least two blocks of each color, or the check below is empty";
-  const HostListRows list = host_rows(sim.neighbors(), n);
-  // owner[color][row]: the block of that color that writes the row (-1: none yet)
-  std::vector<std::vector<int>> owner(colors, std::vector<int>(n, -1));
+// Brute force over the list: a row i runs in launch launch[i] (a color, or a regions' launch) as part of
+// runner[i] (a block, a region); it writes its own row and its pairs' partners. No row may be written by two
+// runners of one launch (those run on different threads at once).
+void expect_no_common_writes(const HostListRows& list, const std::vector<int>& launch, const std::vector<int>& runner,
+                             int launches) {
+  const int n = static_cast<int>(launch.size());
+  // owner[launch][row]: the runner of that launch that writes the row (-1: none yet)
+  std::vector<std::vector<int>> owner(launches, std::vector<int>(n, -1));
   long pairs = 0, conflicts = 0;
   for (int i = 0; i < n; ++i) {
-    const int b = i / block, color = b % colors;
     auto claim = [&](int row) {
-      int& o = owner[color][row];
-      if (o >= 0 && o != b) ++conflicts;
-      o = b;
+      int& o = owner[launch[i]][row];
+      if (o >= 0 && o != runner[i]) ++conflicts;
+      o = runner[i];
     };
     claim(i);
     for (int e = list.start[i]; e < list.start[i + 1]; ++e) {
@@ -78,6 +75,19 @@ void expect_disjoint_blocks(const Simulation& sim, PairBlocks plan) {
   }
   EXPECT_GT(pairs, n / 2);  // a real list, not an empty one
   EXPECT_EQ(conflicts, 0);
+}
+
+// Counts the rows that two blocks of one color write (their own rows and their pairs' partners), by brute force
+// over the current list and a plan: the simulation's own, or the cut of its list for a given k (k + 1 colors).
+void expect_disjoint_blocks(const Simulation& sim, PairBlocks plan) {
+  const int block = plan.block, colors = plan.colors;
+  ASSERT_GT(block, 0) << "the list should allow blocks";
+  const int n = sim.size(), blocks = (n + block - 1) / block;
+  ASSERT_GE(blocks, 2 * colors) << "at least two blocks of each color, or the check below is empty";
+  const HostListRows list = host_rows(sim.neighbors(), n);
+  std::vector<int> launch(n), runner(n);  // a row runs in launch `color`, in block b
+  for (int i = 0; i < n; ++i) runner[i] = i / block, launch[i] = runner[i] % colors;
+  expect_no_common_writes(list, launch, runner, colors);
 }
 
 void expect_disjoint_blocks(const Simulation& sim) {
@@ -176,28 +186,19 @@ std::vector<long> expect_disjoint_regions(const Simulation& sim, const PairBlock
   EXPECT_EQ(plan.bounds(0), 0);
   EXPECT_EQ(plan.bounds(2 * regions), n);
   const HostListRows list = host_rows(sim.neighbors(), n);
-  std::vector<std::vector<int>> owner(2, std::vector<int>(n, -1));  // owner[launch][row]: the region
-  std::vector<int> runs(n, 0);
+  std::vector<int> runs(n, 0), launch(n, 0), runner(n, 0);
   std::vector<long> work(2 * regions, 0);
-  long conflicts = 0, pairs = 0;
-  for (int part = 0; part < 2 * regions; ++part) {
-    const int launch = part % 2, region = part / 2;
+  for (int part = 0; part < 2 * regions; ++part) {  // part 2 t + phase: region t's head or tail
     EXPECT_LE(plan.bounds(part), plan.bounds(part + 1));
     for (int i = plan.bounds(part); i < plan.bounds(part + 1); ++i) {
       ++runs[i];
-      auto claim = [&](int row) {
-        int& o = owner[launch][row];
-        if (o >= 0 && o != region) ++conflicts;
-        o = region;
-      };
-      claim(i);
+      launch[i] = part % 2;
+      runner[i] = part / 2;
       work[part] += kPairRowWeight + kPairEntryWeight * (list.start[i + 1] - list.start[i]);
-      for (int e = list.start[i]; e < list.start[i + 1]; ++e, ++pairs) claim(list.partner[e]);
     }
   }
-  EXPECT_GT(pairs, n / 2);
-  EXPECT_EQ(conflicts, 0);
   EXPECT_EQ(std::count(runs.begin(), runs.end(), 1), n) << "rows run other than once";
+  expect_no_common_writes(list, launch, runner, 2);
   return work;
 }
 }  // namespace
