@@ -5,18 +5,10 @@
 #include <type_traits>
 
 #include "kokkos_kernels/integrate.hpp"
+#include "kokkos_kernels/simd_loop.hpp"
 
 namespace sievelab {
 
-// `omp simd` (GCC with -fopenmp-simd, core/CMakeLists.txt): GCC's cost model finds some of the loops below too
-// costly to vectorise; measured, they are faster.
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__)
-#define SIEVELAB_SIMD_LOOP(clauses) _Pragma(SIEVELAB_STRINGIFY(omp simd clauses))
-#else
-#define SIEVELAB_SIMD_LOOP(clauses)
-#endif
-#define SIEVELAB_STRINGIFY(x) #x
-#define SIEVELAB_RESTRICT __restrict__
 
 // The update of m components of the flat arrays: KickDriftKernel::row's arithmetic, component by component;
 // leaves the squared displacement and the squared spin of each component in dd and ww. A function of its own

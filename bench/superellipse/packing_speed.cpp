@@ -2,10 +2,11 @@
 // speed-up on the contacts of the settled bed.
 //
 // Per case (eta, alpha): the same reduced packing (packing_reduced.toml settings, bed of 12 D, mu = 0.3) is run
-// for the same simulated time with the Fourier table and with the exact solver (generation, settling; CPU time of
+// for the same simulated time with the Fourier table (its contacts in vector loops, the default on a CPU), with the
+// exact solver, and with the table one contact at a time inside the pair kernel (generation, settling; CPU time of
 // the simulation phase, same number of steps). Then, on the table run's final bed, every pair whose circumscribed
 // circles overlap (the pairs the DEM's pair kernel evaluates) is timed with the table lookup (thesis 7.2.3,
-// Eq. 7.14 then Eq. 7.7) and with the exact common-normal solver (Eq. 7.9), warm-started from the exact normal of
+// Eq. 7.14 then Eq. 7.7; one contact at a time, and all in one vector loop with the gather of the bodies) and with the exact common-normal solver (Eq. 7.9), warm-started from the exact normal of
 // the same pair one DEM step earlier (as in the DEM) and cold.
 // Usage: superellipse_packing_speed OUT_PREFIX [max_time_s] [eta,alpha ...]  (writes OUT_PREFIX.json, .csv)
 #include <algorithm>
@@ -40,7 +41,8 @@ double ns_per_pair(const std::vector<Pair>& pairs, F f, double& sink, int repeat
   return sievelab::bench::best_ns_per_item(pairs, f, sink, repeats);
 }
 
-se::PackSpec reduced_spec(double eta, double alpha, const std::string& model, double max_time) {
+se::PackSpec reduced_spec(double eta, double alpha, const std::string& model, double max_time,
+                          bool vector_table_contacts = true) {
   se::PackSpec s;
   s.name = "packing_speed";
   s.species = {se::PackSpecies{eta, alpha, 1.0}};
@@ -51,6 +53,7 @@ se::PackSpec reduced_spec(double eta, double alpha, const std::string& model, do
   s.mu = 0.3;
   s.max_time = max_time;
   s.min_time = max_time;  // never stop early: both models run the same steps
+  s.vector_table_contacts = vector_table_contacts;
   return s;
 }
 
@@ -76,21 +79,23 @@ int main(int argc, char** argv) {
   std::ostringstream csv;
   csv << "eta,alpha,particles,steps,table_ms_per_step,exact_ms_per_step,whole_packing_speedup,pairs,touching,"
          "table_ns_per_pair,exact_warm_ns_per_pair,exact_cold_ns_per_pair,per_contact_speedup_vs_warm,"
-         "per_contact_speedup_vs_cold,phi_table,phi_exact\n";
+         "per_contact_speedup_vs_cold,phi_table,phi_exact,table_batched_ns_per_pair,"
+         "batched_per_contact_speedup_vs_warm,table_one_at_a_time_ms_per_step,whole_packing_speedup_one_at_a_time\n";
   double sink = 0.0;
   for (const auto& [eta, alpha] : cases) {
     nlohmann::json whole;
     se::PackResult table_run;
-    double cpu_per_step[2] = {0, 0};
-    long steps[2] = {0, 0};
-    double phi[2] = {0, 0};
-    for (int m = 0; m < 2; ++m) {
-      const std::string model = m == 0 ? "table" : "exact";
-      se::PackResult r = se::run_packing(reduced_spec(eta, alpha, model, max_time), table_dir, nullptr);
+    double cpu_per_step[3] = {0, 0, 0};
+    long steps[3] = {0, 0, 0};
+    double phi[3] = {0, 0, 0};
+    for (int m = 0; m < 3; ++m) {
+      const std::string model = m == 1 ? "exact" : "table";
+      se::PackResult r =
+          se::run_packing(reduced_spec(eta, alpha, model, max_time, m == 0), table_dir, nullptr);
       steps[m] = r.summary["steps"];
       cpu_per_step[m] = r.summary["cpu_time_s"]["simulation"].get<double>() / steps[m];
       phi[m] = r.summary["packing_fraction"];
-      whole[model] = {{"particles", r.summary["particles"]},
+      whole[m == 2 ? "table_one_at_a_time" : model] = {{"particles", r.summary["particles"]},
                       {"steps", steps[m]},
                       {"neighbour_rebuilds", r.summary["neighbour_rebuilds"]},
                       {"cpu_s", r.summary["cpu_time_s"]["simulation"]},
@@ -144,28 +149,36 @@ int main(int argc, char** argv) {
       }
     const double ns_table = ns_per_pair(pairs, [&tv](const Pair& p) { return se::table_contact(tv, p.i, p.j).depth; },
                                         sink);
+    sievelab::bench::BatchedTable<Pair, &Pair::i, &Pair::j> batched(pairs.size());
+    const double ns_batched = batched.best_ns_per_contact(tv, shape, pairs, sink, 7);
     const double ns_warm = ns_per_pair(
         pairs, [](const Pair& p) { return se::solve_common_normal(p.i, p.j, true, p.previous_angle).depth; }, sink);
     const double ns_cold =
         ns_per_pair(pairs, [](const Pair& p) { return se::solve_common_normal(p.i, p.j).depth; }, sink, 3);
     const double whole_speedup = cpu_per_step[1] / cpu_per_step[0];
+    const double whole_speedup_one = cpu_per_step[1] / cpu_per_step[2];
     rows.push_back({{"eta", eta},
                     {"alpha", alpha},
                     {"whole_packing", whole},
                     {"whole_packing_speedup_cpu_per_step", whole_speedup},
+                    {"whole_packing_speedup_one_at_a_time", whole_speedup_one},
                     {"per_contact",
                      {{"pairs", pairs.size()},
                       {"touching", touching},
                       {"table_ns", ns_table},
+                      {"table_batched_ns", ns_batched},
+                      {"batched_speedup_vs_warm", ns_warm / ns_batched},
+                      {"batched_speedup_vs_cold", ns_cold / ns_batched},
                       {"exact_warm_ns", ns_warm},
                       {"exact_cold_ns", ns_cold},
                       {"speedup_vs_warm", ns_warm / ns_table},
                       {"speedup_vs_cold", ns_cold / ns_table}}}});
     char line[512];
-    std::snprintf(line, sizeof line, "%g,%g,%d,%ld,%.4f,%.4f,%.3f,%zu,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.5f,%.5f\n", eta,
+    std::snprintf(line, sizeof line,
+                  "%g,%g,%d,%ld,%.4f,%.4f,%.3f,%zu,%d,%.2f,%.2f,%.2f,%.3f,%.3f,%.5f,%.5f,%.2f,%.3f,%.4f,%.3f\n", eta,
                   alpha, sim.size(), steps[0], 1e3 * cpu_per_step[0], 1e3 * cpu_per_step[1], whole_speedup,
                   pairs.size(), touching, ns_table, ns_warm, ns_cold, ns_warm / ns_table, ns_cold / ns_table,
-                  phi[0], phi[1]);
+                  phi[0], phi[1], ns_batched, ns_warm / ns_batched, 1e3 * cpu_per_step[2], whole_speedup_one);
     csv << line;
     std::cerr << line;
   }

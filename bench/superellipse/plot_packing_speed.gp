@@ -13,10 +13,12 @@ set boxwidth 0.9
 set ylabel 'speed-up (exact time / table time)'
 set yrange [0:*]
 set grid ytics
-set key top left
 set xrange [-0.6:3.6]
+set key top left font ',9'
 set arrow from graph 0, first 8 to graph 1, first 8 nohead dt 2 lw 2 lc rgb '#aa0000'
 set label 'issue target 8x (per contact)' at graph 0.62, first 8.4 tc rgb '#aa0000'
-plot f skip 1 using 7:xtic(sprintf('{/Symbol h} = %g, {/Symbol a} = %g', column(1), column(2))) title 'whole packing (CPU per step)', \
-     '' skip 1 using 13 title 'per contact vs warm-started exact', \
-     '' skip 1 using ($14 / 5) title 'per contact vs cold exact (/5)'
+plot f skip 1 using 7:xtic(sprintf('{/Symbol h} = %g, {/Symbol a} = %g', column(1), column(2))) title 'whole packing (CPU per step), vector loop', \
+     '' skip 1 using 20 title 'whole packing, one contact at a time', \
+     '' skip 1 using 18 title 'per contact vs warm-started exact, vector loop', \
+     '' skip 1 using 13 title 'per contact vs warm-started exact, one at a time', \
+     '' skip 1 using ($14 / 5) title 'per contact (one at a time) vs cold exact (/5)'

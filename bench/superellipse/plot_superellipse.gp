@@ -48,7 +48,8 @@ unset yrange
 unset multiplot
 
 # Speed against accuracy (alpha = 2): error against evaluation time per contact for the table at five lambdas
-# (thesis lookup: filled; linearised lookup: open) and the exact solver (cold, warm start), drawn at the axis floor
+# (thesis lookup one contact at a time: filled; the same in one vector loop over the pairs: dashed, open squares;
+# linearised lookup: dotted, open) and the exact solver (cold, warm start), drawn at the axis floor
 # because its error (< 1e-9 D, < 1e-7 deg against the independent reference) is below the scale.
 set output 'superellipse_speed_accuracy.png'
 set terminal pngcairo size 1400,560 enhanced font 'DejaVu Sans,11'
@@ -57,17 +58,19 @@ set logscale xy
 set format y '10^{%L}'
 set xlabel 'time per contact (ns, same run)'
 set key outside bottom center horizontal maxrows 3 font ',9'
-set title 'Normal: mean angle error vs time per contact ({/Symbol a} = 2); dotted: linearised lookup'
+set title 'Normal: mean angle error vs time per contact ({/Symbol a} = 2); dashed: vector loop, dotted: linearised'
 set ylabel 'mean normal error (deg)'
 set yrange [1e-2:30]
 plot for [k=1:5] rows_model(spd, "table", 1, word(sets, k), 2, "2") using 6:8 with linespoints lw 2 pt 7 lc k title 'table {/Symbol h} = '.word(sets, k), \
+     for [k=1:5] rows_model(spd, "table_batched", 1, word(sets, k), 2, "2") using 6:8 with linespoints lw 2 dt 2 pt 4 lc k notitle, \
      for [k=1:5] rows_model(spd, "table_linearised", 1, word(sets, k), 2, "2") using 6:8 with linespoints lw 1 dt 3 pt 6 lc k notitle, \
      rows_model(spd, "exact_cold", 2, "2", 2, "2") using 6:(1.2e-2) with points pt 5 ps 1.5 lc 'black' title 'exact, cold (at floor)', \
      rows_model(spd, "exact_warm", 2, "2", 2, "2") using 6:(1.2e-2) with points pt 4 ps 1.5 lc 'black' title 'exact, warm start (at floor)'
-set title 'Depth d_n: mean error vs time per contact ({/Symbol a} = 2); dotted: linearised lookup'
+set title 'Depth d_n: mean error vs time per contact ({/Symbol a} = 2); dashed: vector loop, dotted: linearised'
 set ylabel 'mean |{/Symbol D}d_n| / D'
 set yrange [1e-5:0.1]
 plot for [k=1:5] rows_model(spd, "table", 1, word(sets, k), 2, "2") using 6:7 with linespoints lw 2 pt 7 lc k title 'table {/Symbol h} = '.word(sets, k), \
+     for [k=1:5] rows_model(spd, "table_batched", 1, word(sets, k), 2, "2") using 6:7 with linespoints lw 2 dt 2 pt 4 lc k notitle, \
      for [k=1:5] rows_model(spd, "table_linearised", 1, word(sets, k), 2, "2") using 6:7 with linespoints lw 1 dt 3 pt 6 lc k notitle, \
      rows_model(spd, "exact_cold", 2, "2", 2, "2") using 6:(1.2e-5) with points pt 5 ps 1.5 lc 'black' title 'exact, cold (at floor)', \
      rows_model(spd, "exact_warm", 2, "2", 2, "2") using 6:(1.2e-5) with points pt 4 ps 1.5 lc 'black' title 'exact, warm start (at floor)'

@@ -2,7 +2,7 @@
 // For eta in {1.5, 2, 3, 5, 8} x alpha in {1, 2, 3, 4, 5}: one 360 x 360 database; random overlapping pairs at any
 // position and orientation (delta_h uniform in (0, 10 %)); time per contact of the exact solver (cold, and warm
 // started from the previous step's normal after a small motion) and of the table at lambda in
-// {0.005, 0.01, 0.02, 0.05, 0.1} (thesis lookup and linearised lookup); errors of the table against the exact
+// {0.005, 0.01, 0.02, 0.05, 0.1} (thesis lookup one contact at a time and in one vector loop over the pairs, and the linearised lookup); errors of the table against the exact
 // solver (depth, normal, contact point, h_max, n1).
 // Usage: superellipse_speed_accuracy OUT_PREFIX [pairs [ETA:ALPHA,...]]   (writes OUT_PREFIX.json and .csv; the
 // optional list restricts the run to those shapes, for profiling one of them)
@@ -17,6 +17,7 @@
 
 #include "bench_common.hpp"
 #include "core/superellipse/fourier_table.hpp"
+#include "core/superellipse/table_contact_batch.hpp"
 #include "kokkos_kernels/superellipse/common_normal.hpp"
 #include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
 
@@ -129,16 +130,19 @@ int main(int argc, char** argv) {
         const se::FourierTableGrids g = se::evaluate_fourier_table(m);
         const se::FourierTableView tv = g.view();
         const se::TableErrors rnd = se::random_point_errors(m, g, 500);
-        // Two lookups of the same table: the thesis's (normal from the table, P_i and P_j from Eq. 7.7) and the
-        // linearised one (no Eq. 7.7).
-        for (int variant = 0; variant < 2; ++variant) {
-          const char* name = variant == 0 ? "table" : "table_linearised";
+        // The thesis's lookup (normal from the table, P_i and P_j from Eq. 7.7) one contact at a time, the
+        // same for all pairs in one vector loop (table_contact_batch.hpp, as the DEM on a CPU; its time includes
+        // gathering the bodies into arrays), and the linearised lookup (no Eq. 7.7).
+        sievelab::bench::BatchedTable<Pair, &Pair::oi, &Pair::oj> batched(pairs.size());
+        batched.run(tv, s, pairs);
+        for (int variant = 0; variant < 3; ++variant) {
+          const char* name = variant == 0 ? "table" : (variant == 1 ? "table_batched" : "table_linearised");
           auto lookup = [&tv, variant](const Pair& p) {
             return variant == 0 ? se::table_contact(tv, p.oi, p.oj) : se::table_contact_linearised(tv, p.i, p.j);
           };
           double depth_err = 0.0, rel_depth_err = 0.0, normal_err = 0.0, normal_max = 0.0, point_err = 0.0;
           for (std::size_t k = 0; k < pairs.size(); ++k) {
-            const se::ContactGeometry t = lookup(pairs[k]);
+            const se::ContactGeometry t = variant == 1 ? batched.geometry(k) : lookup(pairs[k]);
             depth_err += std::fabs(t.depth - exact[k].depth) / D;
             rel_depth_err += exact[k].depth;  // mean |error| / mean depth below
             point_err += se::norm(t.point - exact[k].point) / D;
@@ -150,13 +154,14 @@ int main(int argc, char** argv) {
           rel_depth_err = depth_err * pairs.size() * D / rel_depth_err;
           point_err /= pairs.size();
           normal_err /= pairs.size();
-          const double ns_table = time_per_contact(
-              pairs, [&lookup](const Pair& p) { return lookup(p).depth; }, sink);
+          const double ns_table =
+              variant == 1 ? batched.best_ns_per_contact(tv, s, pairs, sink)
+                           : time_per_contact(pairs, [&lookup](const Pair& p) { return lookup(p).depth; }, sink);
           rows.push_back({{"eta", eta},
                           {"alpha", alpha},
                           {"model", name},
                           {"lambda", lambda},
-                          {"terms", variant == 0 ? m.thesis_terms() : m.total_terms()},
+                          {"terms", variant < 2 ? m.thesis_terms() : m.total_terms()},
                           {"ns_per_contact", ns_table},
                           {"mean_depth_err_over_D", depth_err},
                           {"depth_err_over_mean_depth", rel_depth_err},
@@ -169,7 +174,7 @@ int main(int argc, char** argv) {
                           {"speedup_vs_cold", ns_cold / ns_table},
                           {"speedup_vs_warm", ns_warm / ns_table}});
           std::snprintf(line, sizeof line, "%g,%g,%s,%g,%d,%.2f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,0,%.3f,%.3f,%.6g,%.6g\n",
-                        eta, alpha, name, lambda, variant == 0 ? m.thesis_terms() : m.total_terms(), ns_table,
+                        eta, alpha, name, lambda, variant < 2 ? m.thesis_terms() : m.total_terms(), ns_table,
                         depth_err, normal_err, normal_max, rnd.mean_h_over_d, rnd.mean_n1_deg, rnd.max_n1_deg,
                         ns_cold / ns_table, ns_warm / ns_table, rel_depth_err, point_err);
           csv << line;

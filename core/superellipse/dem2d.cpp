@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "core/superellipse/geometry.hpp"
+#include "core/superellipse/table_contact_batch.hpp"
 #include "kokkos_kernels/superellipse/integrate2d.hpp"
 
 namespace sievelab::superellipse {
@@ -47,6 +48,55 @@ int launch_counts(const ContactCount2DKernel& k, int np) {
   Kokkos::parallel_reduce("sievelab::superellipse::contact_counts", Kokkos::RangePolicy<ExecSpace, Tag>(0, np), k,
                           failures);
   return failures;
+}
+
+// The table contacts of every listed pair whose circumscribed circles overlap (one shape, one table), computed
+// kBatch at a time by the vector loop and stored by list entry; a host backend's threads take blocks of
+// particles. Only called where the views are host-accessible (stores_table_geometries).
+template <class MemSpace>
+void table_geometries_on_host(const ParticleViews2D& p, const NeighborList& list, const PairModels& m,
+                              const StoredGeometries& out, int np) {
+  if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible) {
+    constexpr int kParticlesPerItem = 128, kBatch = 64;
+    const Shape shape = m.shapes[0];
+    const FourierTableView tv = m.tables[0];
+    const double reach = 2.0 * m.radius[0];
+    const int items = (np + kParticlesPerItem - 1) / kParticlesPerItem;
+    Kokkos::parallel_for(
+        "sievelab::superellipse::table_geometries", Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, items),
+        [=](const int item) {
+          double in[10][kBatch], res[5][kBatch];
+          int entry[kBatch], n = 0;
+          auto flush = [&]() {
+            table_contacts(tv, shape, shape, n, {in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]},
+                           {res[0], res[1], res[2], res[3], res[4]});
+            for (int k = 0; k < n; ++k) {
+              const int e = entry[k];
+              out.depth(e) = res[0][k];
+              out.nx(e) = res[1][k];
+              out.ny(e) = res[2][k];
+              out.px(e) = res[3][k];
+              out.py(e) = res[4][k];
+            }
+            n = 0;
+          };
+          const int end = (item + 1) * kParticlesPerItem < np ? (item + 1) * kParticlesPerItem : np;
+          for (int i = item * kParticlesPerItem; i < end; ++i) {
+            const Vec2 xi{p.x(i, 0), p.x(i, 1)};
+            for (int s = 0; s < list.nnum(i); ++s) {
+              const int e = list.entry(i, s), j = list.neigh(e);
+              const Vec2 xj{p.x(j, 0), p.x(j, 1)};
+              if (!circles_overlap(xi, xj, reach)) continue;
+              const double body[10] = {xi.x, xi.y, p.theta(i), p.c(i), p.s(i), xj.x, xj.y, p.theta(j), p.c(j), p.s(j)};
+              for (int c = 0; c < 10; ++c) in[c][n] = body[c];
+              entry[n] = e;
+              if (++n == kBatch) flush();
+            }
+          }
+          if (n > 0) flush();
+        });
+    Kokkos::DefaultHostExecutionSpace().fence();
+  }
 }
 
 }  // namespace
@@ -196,9 +246,15 @@ void SuperellipseDem2D::compute_forces(double history_dt) {
   }
   const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
   PairForce2DKernel pk{pv, list_, models_, setup_.material, history_dt,
-                       force_scatter_, torque_scatter_};
-  const PairStats ps = setup_.method == ContactMethod::table ? launch_pairs<TagTable>(pk, np_)
-                                                              : launch_pairs<TagExact>(pk, np_);
+                       force_scatter_, torque_scatter_, {}};
+  PairStats ps;
+  if (stores_table_geometries()) {
+    store_table_geometries();
+    pk.stored = stored_;
+    ps = launch_pairs<TagTableStored>(pk, np_);
+  } else {
+    ps = setup_.method == ContactMethod::table ? launch_pairs<TagTable>(pk, np_) : launch_pairs<TagExact>(pk, np_);
+  }
   Kokkos::Experimental::contribute(force_, force_scatter_);
   Kokkos::Experimental::contribute(torque_, torque_scatter_);
   WallForce2DKernel wk{pv, force_, torque_, wall_hist_, models_, setup_.material, {0.0, 0.0, setup_.width},
@@ -216,6 +272,24 @@ void SuperellipseDem2D::compute_forces(double history_dt) {
         << " s) is too large or the input is wrong";
     throw std::runtime_error(msg.str());
   }
+}
+
+bool SuperellipseDem2D::stores_table_geometries() const {
+  return Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible && setup_.vector_table_contacts &&
+         setup_.method == ContactMethod::table && setup_.shapes.size() == 1 && models_.use_table[0] != 0;
+}
+
+void SuperellipseDem2D::store_table_geometries() {
+  const int entries = static_cast<int>(list_.hist.extent(0));
+  if (static_cast<int>(stored_.depth.extent(0)) < entries) {
+    auto alloc = [entries](const char* name) {
+      return View<double*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(name)), entries);
+    };
+    stored_ = {alloc("se_stored_depth"), alloc("se_stored_nx"), alloc("se_stored_ny"), alloc("se_stored_px"),
+               alloc("se_stored_py")};
+  }
+  const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
+  table_geometries_on_host<MemSpace>(pv, list_, models_, stored_, np_);
 }
 
 void SuperellipseDem2D::evaluate_forces() {

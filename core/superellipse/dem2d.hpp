@@ -32,6 +32,9 @@ struct Dem2DSetup {
   double skin = 0.0;          // neighbour skin; 0: 0.2 * the largest circumscribed radius
   double max_overlap_ratio = 0.2;  // d_n / D beyond which the run stops (time step too large)
   ContactMethod method = ContactMethod::table;
+  // Host backends, one shape, table method: the table contacts of all pairs in vector loops before the pair
+  // kernel (table_contact_batch.hpp), instead of one at a time inside it. The same values up to round-off.
+  bool vector_table_contacts = true;
   PairTable tables[kPairTypes];  // A-A, A-B (frame of A), B-B; used when method == table
 };
 
@@ -56,6 +59,8 @@ class SuperellipseDem2D {
   long failures() const { return failures_; }  // contacts without a valid geometry so far (exact solver)
   double max_overlap_seen() const { return max_overlap_seen_; }  // largest d_n / D so far
   bool uses_table(int pair_type) const { return models_.use_table[pair_type] != 0; }
+  // Whether the table contacts run in vector loops before the pair kernel (Dem2DSetup::vector_table_contacts).
+  bool stores_table_geometries() const;
   const Dem2DSetup& setup() const { return setup_; }
   double mass_of_shape(int k) const { return mass_[k]; }
   double inertia_of_shape(int k) const { return inertia_[k]; }
@@ -71,6 +76,7 @@ class SuperellipseDem2D {
  private:
   void rebuild_neighbors();
   void compute_forces(double history_dt);
+  void store_table_geometries();
 
   Dem2DSetup setup_;
   PairModels models_{};
@@ -91,6 +97,7 @@ class SuperellipseDem2D {
   View<double* [kWalls2D]> wall_hist_;
   NeighborList list_;
   ScatterVec2D force_scatter_, torque_scatter_;
+  StoredGeometries stored_;  // by list entry, when stores_table_geometries()
 };
 
 }  // namespace sievelab::superellipse

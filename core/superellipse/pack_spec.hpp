@@ -19,6 +19,7 @@ struct PackSpec {
   std::vector<PackSpecies> species{PackSpecies{}};  // 1 or 2 shapes (binary mixture: three tables)
   std::string model = "table";                      // "table" or "exact"
   double lambda = 0.02;                             // Eq. 7.13 truncation of the tables
+  bool vector_table_contacts = true;                // Dem2DSetup's (not a scene key: for benchmarks)
   std::string table_cache;                          // directory of cached tables (empty: <out>/tables)
   std::uint64_t seed = 1;
 

@@ -201,6 +201,7 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
   Dem2DSetup setup;
   setup.shapes = res.shapes;
   setup.method = spec.model == "table" ? ContactMethod::table : ContactMethod::exact;
+  setup.vector_table_contacts = spec.vector_table_contacts;
   nlohmann::json models = nlohmann::json::object(), warnings = nlohmann::json::array();
   const auto t_tables = Clock::now();
   for (int ti = 0; ti < nspecies; ++ti)

@@ -26,6 +26,9 @@ struct TagExact {};
 // table_contact_linearised (no Eq. 7.7) is not offered: its forces differ from the exact ones by 20-35 % at
 // delta_h = 1-4 % (against 3-15 % for table_contact), too much for a packing.
 struct TagTable {};
+// The same lookup, computed beforehand for every pair in vector loops (core/superellipse/table_contact_batch.hpp,
+// host backends, one shape) and read here by list entry.
+struct TagTableStored {};
 
 constexpr int kMaxShapes = 2;  // one shape, or a binary mixture A (index 0) and B (index 1)
 constexpr int kPairTypes = 3;  // A-A, A-B, B-B: pair type = shape index of i + shape index of j
@@ -60,8 +63,35 @@ KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTable, const PairModels&
   return table_contact(m.tables[type], bi, bj);
 }
 
+// Table contact geometries by list entry (TagTableStored), for the pairs whose circumscribed circles overlap.
+struct StoredGeometries {
+  View<double*> depth, nx, ny, px, py;
+};
+
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored, const StoredGeometries& stored, int e) {
+  ContactGeometry g{};
+  g.status = ContactStatus::converged;
+  g.evaluations = 1;
+  g.depth = stored.depth(e);
+  g.normal = {stored.nx(e), stored.ny(e)};
+  g.point = {stored.px(e), stored.py(e)};
+  return g;
+}
+template <class Tag>
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(Tag tag, const StoredGeometries&, int, const PairModels& m,
+                                                     int ti, int tj, const OrientedBody& bi, const OrientedBody& bj,
+                                                     bool has_warm, double warm_angle) {
+  return pair_geometry(tag, m, ti, tj, bi, bj, has_warm, warm_angle);
+}
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored tag, const StoredGeometries& stored, int e,
+                                                     const PairModels&, int, int, const OrientedBody&,
+                                                     const OrientedBody&, bool, double) {
+  return pair_geometry(tag, stored, e);
+}
+
 // Whether a pair type's contacts go to the exact solver (which wants the previous normal as its warm start).
 KOKKOS_INLINE_FUNCTION bool uses_solver(TagExact, const PairModels&, int) { return true; }
+KOKKOS_INLINE_FUNCTION bool uses_solver(TagTableStored, const PairModels&, int) { return false; }
 template <class Tag>
 KOKKOS_INLINE_FUNCTION bool uses_solver(Tag, const PairModels& m, int type) {
   return m.use_table[type] == 0;
@@ -97,6 +127,13 @@ KOKKOS_INLINE_FUNCTION OrientedBody body_of(const ParticleViews2D& p, const Part
   return {st.shape, st.position, st.angle, p.c(i), p.s(i)};
 }
 
+// Whether the circumscribed circles of i and j overlap (otherwise the pair has no contact): the test of the pair
+// kernel and of the stored geometries alike.
+KOKKOS_INLINE_FUNCTION bool circles_overlap(Vec2 xi, Vec2 xj, double reach) {
+  const Vec2 d = xj - xi;
+  return dot(d, d) < reach * reach;
+}
+
 // Table 7-2 forces of every listed pair, i < j. `dt` advances the tangential history (0: evaluate only).
 struct PairForce2DKernel {
   using value_type = PairStats;
@@ -106,6 +143,7 @@ struct PairForce2DKernel {
   PairMaterial material;
   double dt;
   ScatterVec2D force, torque;
+  StoredGeometries stored;  // TagTableStored only
 
   template <class Tag>
   KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int i, PairStats& stats) const {
@@ -119,9 +157,8 @@ struct PairForce2DKernel {
       const int j = list.neigh(e);
       const int tj = p.shape(j);
       const ParticleState2D sj = load_state(p, models, j);
-      const Vec2 d = sj.position - si.position;
       const double reach = models.radius[ti] + models.radius[tj];
-      if (dot(d, d) >= reach * reach) {  // circumscribed circles apart: no contact, the history ends
+      if (!circles_overlap(si.position, sj.position, reach)) {  // no contact: the history ends
         list.hist(e, 2) = 0.0;
         continue;
       }
@@ -129,7 +166,8 @@ struct PairForce2DKernel {
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
           has_warm && uses_solver(tag, models, ti + tj) ? Kokkos::Experimental::atan2(n_old.y, n_old.x) : 0.0;
-      const ContactGeometry g = pair_geometry(tag, models, ti, tj, bi, body_of(p, sj, j), has_warm, warm);
+      const ContactGeometry g =
+          pair_geometry(tag, stored, e, models, ti, tj, bi, body_of(p, sj, j), has_warm, warm);
       if (!g.ok()) {
         stats.failures += 1;
         list.hist(e, 2) = 0.0;

@@ -65,7 +65,7 @@ struct SymmetricCell {
   double dt, df, sx, sy;
 };
 
-KOKKOS_INLINE_FUNCTION SymmetricCell symmetric_cell(int n, double theta, double phi) {
+KOKKOS_FORCEINLINE_FUNCTION SymmetricCell symmetric_cell(int n, double theta, double phi) {
   constexpr double inv_pi = 0.31830988618379067154;
   const int half = n / 2;
   // Angles in half turns (no division): theta = pi (turns + u), u in [0, 1).
@@ -92,15 +92,17 @@ KOKKOS_INLINE_FUNCTION SymmetricCell symmetric_cell(int n, double theta, double 
 }
 
 // Eq. 7.14 for the values X[node * stride] of the reduced grid (cols columns).
-KOKKOS_INLINE_FUNCTION double bilinear(const double* X, int cols, int stride, const SymmetricCell& c) {
+KOKKOS_FORCEINLINE_FUNCTION double bilinear(const double* X, int cols, int stride, const SymmetricCell& c) {
   const double* r0 = X + c.j * cols * stride;
   const double* r1 = r0 + cols * stride;
   return (1.0 - c.dt) * ((1.0 - c.df) * r0[c.k * stride] + c.df * r0[c.k1 * stride]) +
          c.dt * ((1.0 - c.df) * r1[c.k * stride] + c.df * r1[c.k1 * stride]);
 }
 
-KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierTableView& tv, double theta,
-                                                                  double phi) {
+// WithOnsetPoint: also c0 (where the table has it); the table contact does not use it.
+template <bool WithOnsetPoint = true>
+KOKKOS_FORCEINLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierTableView& tv, double theta,
+                                                                       double phi) {
   const SymmetricCell c = symmetric_cell(tv.n, theta, phi);
   const int m = kTableComponents, cols = table_cols(tv.n);
   OverlapParameters r;
@@ -109,7 +111,7 @@ KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierT
   r.n0 = {c.sx * bilinear(tv.nodes + 1, cols, m, c), c.sy * bilinear(tv.nodes + 2, cols, m, c)};
   r.n1 = {c.sx * bilinear(tv.nodes + 3, cols, m, c), c.sy * bilinear(tv.nodes + 4, cols, m, c)};
   r.c0 = {0.0, 0.0};
-  if (tv.onset)
+  if (WithOnsetPoint && tv.onset)
     r.c0 = {c.sx * tv.length_scale * bilinear(tv.onset, cols, 2, c),
             c.sy * tv.length_scale * bilinear(tv.onset + 1, cols, 2, c)};
   return r;
@@ -128,36 +130,41 @@ KOKKOS_INLINE_FUNCTION OverlapParameters table_overlap_parameters(const FourierT
 // tables of the validated range is at most 14 % of h_max (0.046 D for eta = 1.5, alpha = 3, where h_max >= D / 3;
 // bench/results/superellipse_table_accuracy.json), so such a pair cannot touch (mixture tables were not measured
 // for their worst case). normal_angle is left 0 (the DEM keeps the normal itself).
+// Qi, Qj: the forms of Eq. 7.7 for the shapes of i and j (shape.hpp), when the caller knows them.
 constexpr double kTableApartMargin = 0.2;
-KOKKOS_INLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
-                                                     const OrientedBody& j) {
+template <Squareness Qi = Squareness::any, Squareness Qj = Squareness::any>
+KOKKOS_FORCEINLINE_FUNCTION ContactGeometry table_contact(const FourierTableView& tv, const OrientedBody& i,
+                                                          const OrientedBody& j) {
   const Vec2 L = j.position - i.position;
   const Vec2 Lb = rotate_back(L, i.c, i.s);
   const double dist = norm(L);
   const double theta = fast_atan2(Lb.y, Lb.x);
-  const OverlapParameters op = table_overlap_parameters(tv, theta, j.angle - i.angle);
+  const OverlapParameters op = table_overlap_parameters<false>(tv, theta, j.angle - i.angle);
   const double gap = op.h_max - dist;  // delta_h h_max
+  const double gap_n1 = kReferenceOverlapRatio * op.h_max;  // where n1 is reached
+  const double w = gap <= 0.0 ? 0.0 : (gap < gap_n1 ? gap / gap_n1 : 1.0);
+  Vec2 nb = op.n0 + w * (op.n1 - op.n0);  // n0 itself for gap <= 0
+  nb = (1.0 / norm(nb)) * nb;
+  const Vec2 n = rotate(nb, i.c, i.s);
+  // (the fields one by one, and one if-else without an early return: a vector loop over contacts needs both)
   ContactGeometry g;
   g.status = ContactStatus::converged;
   g.evaluations = 1;
   g.normal_angle = 0.0;
+  g.normal.x = n.x;
+  g.normal.y = n.y;
   if (gap < -kTableApartMargin * op.h_max) {  // apart beyond any table error: the gap along n0 estimates d_n
-    const Vec2 nb = (1.0 / norm(op.n0)) * op.n0;
-    g.normal = rotate(nb, i.c, i.s);
     g.depth = gap * dot(nb, (1.0 / dist) * Lb);
-    g.point = i.position + (0.5 * op.h_max / dist) * L;
-    return g;
+    g.point.x = i.position.x + (0.5 * op.h_max / dist) * L.x;
+    g.point.y = i.position.y + (0.5 * op.h_max / dist) * L.y;
+  } else {
+    const Vec2 pi = i.position + rotate(surface_point_from_normal<Qi>(i.shape, nb), i.c, i.s);
+    const Vec2 pj =
+        j.position + rotate(surface_point_from_normal<Qj>(j.shape, rotate_back(-n, j.c, j.s)), j.c, j.s);
+    g.depth = dot(pi - pj, n);
+    g.point.x = 0.5 * (pi.x + pj.x);
+    g.point.y = 0.5 * (pi.y + pj.y);
   }
-  const double gap_n1 = kReferenceOverlapRatio * op.h_max;  // where n1 is reached
-  const double w = gap <= 0.0 ? 0.0 : (gap < gap_n1 ? gap / gap_n1 : 1.0);
-  Vec2 nb = op.n0 + w * (op.n1 - op.n0);
-  nb = (1.0 / norm(nb)) * nb;
-  const Vec2 n = rotate(nb, i.c, i.s);
-  const Vec2 pi = i.position + rotate(surface_point_from_normal(i.shape, nb), i.c, i.s);
-  const Vec2 pj = j.position + rotate(surface_point_from_normal(j.shape, rotate_back(-n, j.c, j.s)), j.c, j.s);
-  g.normal = n;
-  g.depth = dot(pi - pj, n);
-  g.point = 0.5 * (pi + pj);
   return g;
 }
 

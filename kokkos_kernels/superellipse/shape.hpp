@@ -52,34 +52,52 @@ KOKKOS_INLINE_FUNCTION Vec2 parametric_normal(const Shape& s, double varphi) {
   return (1.0 / norm(g)) * g;  // 1/K
 }
 
+// Which form of Eq. 7.7 below a shape takes: a caller that knows it for a whole loop of contacts passes it as a
+// template argument, so that the loop has no branch on the shape (table_contact_batch.hpp); `any` decides per call.
+enum class Squareness { any, ellipse, three_halves, three, general };
+
+KOKKOS_INLINE_FUNCTION Squareness squareness_of(const Shape& s) {
+  return s.eta == 2.0 ? Squareness::ellipse
+                      : (s.eta == 1.5 ? Squareness::three_halves : (s.eta == 3.0 ? Squareness::three : Squareness::general));
+}
+
 // Eq. 7.7 then Eq. 7.5: the surface point whose outward normal is the unit vector n (body frame).
 // With u = |n_x a / eta|, v = |n_y b / eta| and q = eta / (eta - 1), Eq. 7.7 gives cos(varphi) = u^(q/2) / r,
 // sin(varphi) = v^(q/2) / r, r^2 = u^q + v^q, and Eq. 7.5 then x = a cos(varphi)^(2/eta) = a u^(q-1) r^(-2/eta)
 // (likewise y). Since q / eta = q - 1, u^(q-1) r^(-2/eta) = (1 + (v/u)^q)^(-1/eta) exactly: with the ratio
 // k = min(u, v) / max(u, v) <= 1 and t = k^(q-1), the larger component is (1 + t k)^(-1/eta) and the smaller one
 // t times that. No trigonometric call; t is k^2 or sqrt(k) for eta = 1.5 or 3, a power (fast_math.hpp) otherwise;
-// the ellipse (eta = 2) needs one square root.
-KOKKOS_INLINE_FUNCTION Vec2 surface_point_from_normal(const Shape& s, Vec2 n) {
-  if (s.eta == 2.0) {  // ellipse: (a^2 n_x, b^2 n_y) / |(a n_x, b n_y)|
+// the ellipse (eta = 2) needs one square root. Q must be squareness_of(s) or `any`.
+template <Squareness Q = Squareness::any>
+KOKKOS_FORCEINLINE_FUNCTION Vec2 surface_point_from_normal(const Shape& s, Vec2 n) {
+  if constexpr (Q == Squareness::any) {
+    switch (squareness_of(s)) {
+      case Squareness::ellipse: return surface_point_from_normal<Squareness::ellipse>(s, n);
+      case Squareness::three_halves: return surface_point_from_normal<Squareness::three_halves>(s, n);
+      case Squareness::three: return surface_point_from_normal<Squareness::three>(s, n);
+      default: return surface_point_from_normal<Squareness::general>(s, n);
+    }
+  } else if constexpr (Q == Squareness::ellipse) {  // (a^2 n_x, b^2 n_y) / |(a n_x, b n_y)|
     const double u = n.x * s.a, v = n.y * s.b;
     const double r = 1.0 / Kokkos::Experimental::sqrt(u * u + v * v);
     return {s.a * u * r, s.b * v * r};
+  } else {
+    const double u = Kokkos::Experimental::fabs(n.x * s.a), v = Kokkos::Experimental::fabs(n.y * s.b);  // times eta
+    const bool x_major = u >= v;
+    const double big = x_major ? u : v, small = x_major ? v : u;
+    const double k = big > 0.0 ? small / big : 0.0;
+    double t;  // k^(q-1)
+    if constexpr (Q == Squareness::three_halves)
+      t = k * k;
+    else if constexpr (Q == Squareness::three)
+      t = Kokkos::Experimental::sqrt(k);
+    else
+      t = pow_nonnegative(k, 1.0 / (s.eta - 1.0));
+    const double major = pow_nonnegative(1.0 + t * k, -1.0 / s.eta);
+    const double minor = t * major;
+    return {s.a * (x_major ? major : minor) * detail::sign_of(n.x),
+            s.b * (x_major ? minor : major) * detail::sign_of(n.y)};
   }
-  const double u = Kokkos::Experimental::fabs(n.x * s.a), v = Kokkos::Experimental::fabs(n.y * s.b);  // times eta
-  const bool x_major = u >= v;
-  const double big = x_major ? u : v, small = x_major ? v : u;
-  const double k = big > 0.0 ? small / big : 0.0;
-  double t;  // k^(q-1)
-  if (s.eta == 1.5)
-    t = k * k;
-  else if (s.eta == 3.0)
-    t = Kokkos::Experimental::sqrt(k);
-  else
-    t = pow_nonnegative(k, 1.0 / (s.eta - 1.0));
-  const double major = pow_nonnegative(1.0 + t * k, -1.0 / s.eta);
-  const double minor = t * major;
-  return {s.a * (x_major ? major : minor) * detail::sign_of(n.x),
-          s.b * (x_major ? minor : major) * detail::sign_of(n.y)};
 }
 
 // Support function h(n) = max over the shape of p.n, reached at the surface point of normal n.

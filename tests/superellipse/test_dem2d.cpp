@@ -3,6 +3,7 @@
 // neighbour-rebuild independence of the tangential history, and table forces against exact forces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -265,6 +266,51 @@ TEST(SuperellipseDem2D, TableForcesAgreeWithExact) {
   EXPECT_LT(force_error(1, 0, tab), 0.2);
   EXPECT_LT(force_error(1, 1, tbb), 0.2);
   EXPECT_GT(force_error(0, 0, tbb), 0.3);  // the wrong shape's table
+}
+
+// The table contacts in vector loops before the pair kernel (host backends, one shape) against the same lookup one
+// contact at a time inside it: a lattice of randomly turned particles 0.93 D apart (every pair of neighbours
+// within reach, some overlapping, some apart beyond the table's margin), for a shape of each form of Eq. 7.7. The
+// two differ only where the vector loop places fused multiply-adds differently: at most 9e-18 of the largest force
+// at the start and 4e-15 after 300 steps (Serial, AVX-512); allowed 1e-12.
+TEST(SuperellipseDem2D, VectorTableContactsEqualOneAtATime) {
+  for (double eta : {1.5, 2.0, 2.5, 3.0}) {
+    const se::Shape s = shape_with_diameter(eta, 1.8);
+    se::Dem2DSetup setup = base_setup({s}, 0.3, 0.3, 9.81);
+    setup.method = se::ContactMethod::table;
+    setup.tables[0] = table_for(s, s);
+    setup.width = 14 * kD;
+    std::vector<se::Particle2D> ps;
+    for (int r = 0; r < 12; ++r)
+      for (int c = 0; c < 12; ++c) {
+        se::Particle2D p;
+        p.x = (1.0 + 0.93 * c) * kD, p.y = (0.6 + 0.93 * r) * kD, p.theta = std::fmod(2.39996 * (12 * r + c), 6.283);
+        ps.push_back(p);
+      }
+    se::SuperellipseDem2D vec(setup, ps);
+    setup.vector_table_contacts = false;
+    se::SuperellipseDem2D one(setup, ps);
+    constexpr bool host = Kokkos::SpaceAccessibility<Kokkos::HostSpace, sievelab::MemSpace>::accessible;
+    EXPECT_EQ(vec.stores_table_geometries(), host);
+    EXPECT_FALSE(one.stores_table_geometries());
+    auto worst_relative = [](const se::SuperellipseDem2D& a, const se::SuperellipseDem2D& b) {
+      const auto fa = a.forces(), fb = b.forces();
+      double scale = 0.0, diff = 0.0;
+      for (std::size_t k = 0; k < fa.size(); ++k)
+        for (int c = 0; c < 3; ++c) {
+          scale = std::max(scale, std::fabs(fb[k][c]));
+          diff = std::max(diff, std::fabs(fa[k][c] - fb[k][c]));
+        }
+      EXPECT_GT(scale, 0.0);
+      return diff / scale;
+    };
+    EXPECT_LT(worst_relative(vec, one), 1e-12) << "eta " << eta;
+    vec.step(300);
+    one.step(300);
+    EXPECT_LT(worst_relative(vec, one), 1e-12) << "eta " << eta << " after 300 steps";
+    const auto pa = vec.particles(), pb = one.particles();
+    for (std::size_t k = 0; k < pa.size(); ++k) ASSERT_NEAR(pa[k].x, pb[k].x, 1e-12 * kD);
+  }
 }
 
 // A tilted elongated ellipse dropped on the floor rocks. Rolling on the floor is damped only by the rolling

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/superellipse/fourier_table.hpp"
+#include "core/superellipse/table_contact_batch.hpp"
 #include "kokkos_kernels/superellipse/fourier_table_lookup.hpp"
 #include "kokkos_kernels/superellipse/overlap_parameters.hpp"
 
@@ -259,4 +260,49 @@ TEST(FourierTableMixture, EitherOrderAgreesWithExactSolver) {
   }
   EXPECT_LT(depth_err, 0.006);
   EXPECT_LT(normal_err, 3.0);
+}
+
+// The vector loop over pairs (table_contact_batch.hpp) against table_contact one pair at a time, for the mixture
+// table (shapes of different forms of Eq. 7.7, so the loop takes the general form, x^y for both) at distances from
+// 30 % apart (the margin's branch) to 10 % overlap, 203 pairs (not a multiple of the vector width). The same
+// formulas in a different order of fused multiply-adds: allowed 1e-12 of D in d_n and the point, 1e-12 in n.
+TEST(FourierTableMixture, VectorLoopEqualsOneContactAtATime) {
+  const se::Shape one = se::make_shape(3.0, 1.0, 1.0 / se::circumscribed_radius(se::make_shape(3.0, 1.0)));
+  const se::Shape two = se::make_shape(1.5, 3.0);
+  const se::ShapePair pair{one, two};
+  const se::FourierTableGrids grids =
+      se::evaluate_fourier_table(se::make_fourier_table(pair, se::build_overlap_database(pair, 120), 0.02));
+  const se::FourierTableView tv = grids.view();
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const int count = 203;
+  int apart = 0;
+  std::vector<double> in[10], out[5];
+  std::vector<se::ContactGeometry> scalar;
+  for (auto& a : in) a.resize(count);
+  for (auto& a : out) a.resize(count);
+  for (int k = 0; k < count; ++k) {
+    const double theta = 2 * M_PI * U(rng), phi = 2 * M_PI * U(rng), ai = 2 * M_PI * U(rng);
+    const double ratio = 1.3 - 0.4 * U(rng);  // L / h_max of the table
+    const double L = ratio * se::table_overlap_parameters(tv, theta, phi).h_max;
+    apart += ratio > 1.0 + se::kTableApartMargin;  // the margin's branch
+    const se::OrientedBody bi = se::oriented(se::Body{one, {U(rng), U(rng)}, ai});
+    const se::OrientedBody bj = se::oriented(se::Body{two, bi.position + L * se::unit_from_angle(theta + ai), ai + phi});
+    scalar.push_back(se::table_contact(tv, bi, bj));
+    const double body[10] = {bi.position.x, bi.position.y, bi.angle, bi.c, bi.s,
+                             bj.position.x, bj.position.y, bj.angle, bj.c, bj.s};
+    for (int c = 0; c < 10; ++c) in[c][k] = body[c];
+  }
+  se::table_contacts(tv, one, two, count,
+                     {in[0].data(), in[1].data(), in[2].data(), in[3].data(), in[4].data(), in[5].data(),
+                      in[6].data(), in[7].data(), in[8].data(), in[9].data()},
+                     {out[0].data(), out[1].data(), out[2].data(), out[3].data(), out[4].data()});
+  for (int k = 0; k < count; ++k) {
+    EXPECT_NEAR(out[0][k], scalar[k].depth, 2e-12) << k;  // D = 2
+    EXPECT_NEAR(out[1][k], scalar[k].normal.x, 1e-12) << k;
+    EXPECT_NEAR(out[2][k], scalar[k].normal.y, 1e-12) << k;
+    EXPECT_NEAR(out[3][k], scalar[k].point.x, 2e-12) << k;
+    EXPECT_NEAR(out[4][k], scalar[k].point.y, 2e-12) << k;
+  }
+  EXPECT_GT(apart, 10);
 }

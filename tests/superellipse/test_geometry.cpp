@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "core/superellipse/geometry.hpp"
 #include "kokkos_kernels/superellipse/fast_math.hpp"
@@ -135,4 +136,27 @@ TEST(SuperellipseGeometry, FastAtan2AndPowMatchTheLibrary) {
       EXPECT_NEAR(se::pow_nonnegative(x, -1.0 / eta) / std::pow(x, -1.0 / eta), 1.0, 1e-13);
     }
   EXPECT_EQ(se::pow_nonnegative(0.0, 0.5), 0.0);
+  EXPECT_EQ(se::pow_nonnegative(1e-310, 0.5), 0.0);  // below the normal range
+}
+
+// The written-out ln and e^z (fast_math.hpp, fdlibm's reductions and polynomials, each documented within one unit
+// in the last place) against the library, allowing two units (the library's own rounding): ln over 1e-300..1e300
+// and densely over [1/2, 2], where its value passes through 0; e^z over its whole range [-708, 709].
+TEST(SuperellipseGeometry, FastLogAndExpMatchTheLibraryWithinTwoUlp) {
+  constexpr double eps = 2.220446049250313e-16;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> decade(-300.0, 300.0), near_one(0.5, 2.0), exponent(-708.0, 709.0);
+  double worst_log = 0.0, worst_exp = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const double x = k % 2 ? std::pow(10.0, decade(rng)) : near_one(rng);
+    const double ref = std::log(x);
+    if (ref != 0.0) worst_log = std::max(worst_log, std::fabs(se::fast_log(x) - ref) / (std::fabs(ref) * eps));
+    const double z = exponent(rng), e = std::exp(z);
+    worst_exp = std::max(worst_exp, std::fabs(se::fast_exp(z) - e) / (e * eps));
+  }
+  EXPECT_LE(worst_log, 2.0);
+  EXPECT_LE(worst_exp, 2.0);
+  EXPECT_EQ(se::fast_log(1.0), 0.0);
+  EXPECT_EQ(se::fast_exp(0.0), 1.0);
+  EXPECT_EQ(se::fast_exp(-709.0), 0.0);
 }
