@@ -1,15 +1,18 @@
 # Charts of the superellipse packing grid (gnuplot pngcairo). Run from bench/results:
 #   gnuplot ../superellipse/plot_packing.gp
+# or, for another grid's results (e.g. the thesis-size one):
+#   gnuplot -e "name='superellipse_packing_fullsize'" ../superellipse/plot_packing.gp
 # Input: superellipse_packing.csv (written by collect_packing.py): eta, alpha, mu, circularity, particles,
 # packing_fraction, coordination_number, coordination_number_exact_geometry, settled, simulated_time_s.
 set datafile separator ','
 set terminal pngcairo size 1500,480 enhanced font 'DejaVu Sans,11'
-f = 'superellipse_packing.csv'
+if (!exists("name")) name = 'superellipse_packing'
+f = name.'.csv'
 rows(c1, v1, c2, v2) = sprintf("< awk -F, 'NR > 1 && $%d == %s && $%d == %s' %s | sort -t, -k2,2g", c1, v1, c2, v2, f)
 etas = "1.5 2.0 2.5 3.0"
 mus = "0.05 0.3 0.5"
 
-set output 'superellipse_packing.png'
+set output name.'.png'
 set multiplot layout 1,3
 set grid
 set key bottom left

@@ -50,50 +50,67 @@ int launch_counts(const ContactCount2DKernel& k, int np) {
   return failures;
 }
 
-// The table contacts of every listed pair whose circumscribed circles overlap (one shape, one table), computed
-// kBatch at a time by the vector loop and stored by list entry; a host backend's threads take blocks of
-// particles. Only called where the views are host-accessible (stores_table_geometries).
+// For every listed pair, whether the circumscribed circles overlap; for those whose pair type has a table, the
+// table contact, computed kBatch at a time by the vector loop, one batch per pair type, stored by list entry; a host
+// backend's threads take blocks of particles. The A-B table is in the frame of the A particle: a pair whose i
+// carries shape B goes in as (j, i) and its normal is reversed (table_contact_either_order). Only called where
+// the views are host-accessible (stores_table_geometries).
 template <class MemSpace>
 void table_geometries_on_host(const ParticleViews2D& p, const NeighborList& list, const PairModels& m,
                               const StoredGeometries& out, int np) {
   if constexpr (Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible) {
     constexpr int kParticlesPerItem = 128, kBatch = 64;
-    const Shape shape = m.shapes[0];
-    const FourierTableView tv = m.tables[0];
-    const double reach = 2.0 * m.radius[0];
     const int items = (np + kParticlesPerItem - 1) / kParticlesPerItem;
     Kokkos::parallel_for(
         "sievelab::superellipse::table_geometries", Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, items),
         [=](const int item) {
-          double in[10][kBatch], res[5][kBatch];
-          int entry[kBatch], n = 0;
-          auto flush = [&]() {
-            table_contacts(tv, shape, shape, n, {in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8], in[9]},
-                           {res[0], res[1], res[2], res[3], res[4]});
-            for (int k = 0; k < n; ++k) {
-              const int e = entry[k];
-              out.depth(e) = res[0][k];
-              out.nx(e) = res[1][k];
-              out.ny(e) = res[2][k];
-              out.px(e) = res[3][k];
-              out.py(e) = res[4][k];
+          struct Batch {
+            alignas(64) double in[10][kBatch];
+            alignas(64) double res[5][kBatch];
+            int entry[kBatch];
+            bool reversed[kBatch];
+            int n = 0;
+          } batches[kPairTypes];
+          auto flush = [&](int type) {
+            Batch& b = batches[type];
+            const Shape first = m.shapes[type == 2 ? 1 : 0], second = m.shapes[type == 0 ? 0 : 1];
+            table_contacts(m.tables[type], first, second, b.n,
+                           {b.in[0], b.in[1], b.in[2], b.in[3], b.in[4], b.in[5], b.in[6], b.in[7], b.in[8], b.in[9]},
+                           {b.res[0], b.res[1], b.res[2], b.res[3], b.res[4]});
+            for (int k = 0; k < b.n; ++k) {
+              const int e = b.entry[k];
+              const double sign = b.reversed[k] ? -1.0 : 1.0;
+              out.depth(e) = b.res[0][k];
+              out.nx(e) = sign * b.res[1][k];
+              out.ny(e) = sign * b.res[2][k];
+              out.px(e) = b.res[3][k];
+              out.py(e) = b.res[4][k];
             }
-            n = 0;
+            b.n = 0;
           };
           const int end = (item + 1) * kParticlesPerItem < np ? (item + 1) * kParticlesPerItem : np;
           for (int i = item * kParticlesPerItem; i < end; ++i) {
+            const int ti = p.shape(i);
             const Vec2 xi{p.x(i, 0), p.x(i, 1)};
             for (int s = 0; s < list.nnum(i); ++s) {
-              const int e = list.entry(i, s), j = list.neigh(e);
+              const int e = list.entry(i, s), j = list.neigh(e), tj = p.shape(j), type = ti + tj;
               const Vec2 xj{p.x(j, 0), p.x(j, 1)};
-              if (!circles_overlap(xi, xj, reach)) continue;
-              const double body[10] = {xi.x, xi.y, p.theta(i), p.c(i), p.s(i), xj.x, xj.y, p.theta(j), p.c(j), p.s(j)};
-              for (int c = 0; c < 10; ++c) in[c][n] = body[c];
-              entry[n] = e;
-              if (++n == kBatch) flush();
+              const bool in_reach = circles_overlap(xi, xj, m.radius[ti] + m.radius[tj]);
+              out.in_reach(e) = in_reach ? 1 : 0;
+              if (!in_reach || !m.use_table[type]) continue;
+              const bool reversed = ti > tj;  // i carries B, j carries A
+              const int a = reversed ? j : i, b = reversed ? i : j;
+              const double body[10] = {p.x(a, 0), p.x(a, 1), p.theta(a), p.c(a), p.s(a),
+                                       p.x(b, 0), p.x(b, 1), p.theta(b), p.c(b), p.s(b)};
+              Batch& batch = batches[type];
+              for (int c = 0; c < 10; ++c) batch.in[c][batch.n] = body[c];
+              batch.entry[batch.n] = e;
+              batch.reversed[batch.n] = reversed;
+              if (++batch.n == kBatch) flush(type);
             }
           }
-          if (n > 0) flush();
+          for (int type = 0; type < kPairTypes; ++type)
+            if (batches[type].n > 0) flush(type);
         });
     Kokkos::DefaultHostExecutionSpace().fence();
   }
@@ -276,7 +293,8 @@ void SuperellipseDem2D::compute_forces(double history_dt) {
 
 bool SuperellipseDem2D::stores_table_geometries() const {
   return Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible && setup_.vector_table_contacts &&
-         setup_.method == ContactMethod::table && setup_.shapes.size() == 1 && models_.use_table[0] != 0;
+         setup_.method == ContactMethod::table &&
+         (models_.use_table[0] != 0 || models_.use_table[1] != 0 || models_.use_table[2] != 0);
 }
 
 void SuperellipseDem2D::store_table_geometries() {
@@ -286,7 +304,8 @@ void SuperellipseDem2D::store_table_geometries() {
       return View<double*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(name)), entries);
     };
     stored_ = {alloc("se_stored_depth"), alloc("se_stored_nx"), alloc("se_stored_ny"), alloc("se_stored_px"),
-               alloc("se_stored_py")};
+               alloc("se_stored_py"),
+               View<int*>(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("se_stored_in_reach")), entries)};
   }
   const ParticleViews2D pv{x_, v_, w_, theta_, cos_, sin_, mass_v_, shape_};
   table_geometries_on_host<MemSpace>(pv, list_, models_, stored_, np_);

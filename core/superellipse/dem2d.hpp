@@ -32,8 +32,8 @@ struct Dem2DSetup {
   double skin = 0.0;          // neighbour skin; 0: 0.2 * the largest circumscribed radius
   double max_overlap_ratio = 0.2;  // d_n / D beyond which the run stops (time step too large)
   ContactMethod method = ContactMethod::table;
-  // Host backends, one shape, table method: the table contacts of all pairs in vector loops before the pair
-  // kernel (table_contact_batch.hpp), instead of one at a time inside it. The same values up to round-off.
+  // Host backends, table method: the table contacts of all pairs in vector loops before the pair kernel
+  // (table_contact_batch.hpp), instead of one at a time inside it. The same values up to round-off.
   bool vector_table_contacts = true;
   PairTable tables[kPairTypes];  // A-A, A-B (frame of A), B-B; used when method == table
 };

@@ -27,7 +27,7 @@ struct TagExact {};
 // delta_h = 1-4 % (against 3-15 % for table_contact), too much for a packing.
 struct TagTable {};
 // The same lookup, computed beforehand for every pair in vector loops (core/superellipse/table_contact_batch.hpp,
-// host backends, one shape) and read here by list entry.
+// host backends) and read here by list entry.
 struct TagTableStored {};
 
 constexpr int kMaxShapes = 2;  // one shape, or a binary mixture A (index 0) and B (index 1)
@@ -63,12 +63,26 @@ KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTable, const PairModels&
   return table_contact(m.tables[type], bi, bj);
 }
 
-// Table contact geometries by list entry (TagTableStored), for the pairs whose circumscribed circles overlap.
+// Table contact geometries by list entry (TagTableStored), for the pairs whose circumscribed circles overlap, and
+// that test itself for every entry: the pair kernel takes it from here rather than repeating it, since the
+// compiler may contract |x_j - x_i|^2 into fused multiply-adds differently in the two places, and a pair at the
+// edge would then read a geometry that was never computed.
 struct StoredGeometries {
   View<double*> depth, nx, ny, px, py;
+  View<int*> in_reach;
 };
 
-KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored, const StoredGeometries& stored, int e) {
+template <class Tag>
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(Tag tag, const StoredGeometries&, int, const PairModels& m,
+                                                     int ti, int tj, const OrientedBody& bi, const OrientedBody& bj,
+                                                     bool has_warm, double warm_angle) {
+  return pair_geometry(tag, m, ti, tj, bi, bj, has_warm, warm_angle);
+}
+// The stored table geometry of entry e, or the exact solver for a pair type without a table.
+KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored, const StoredGeometries& stored, int e,
+                                                     const PairModels& m, int ti, int tj, const OrientedBody& bi,
+                                                     const OrientedBody& bj, bool has_warm, double warm_angle) {
+  if (!m.use_table[ti + tj]) return solve_common_normal(bi, bj, has_warm, warm_angle);
   ContactGeometry g{};
   g.status = ContactStatus::converged;
   g.evaluations = 1;
@@ -77,21 +91,9 @@ KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored, const Store
   g.point = {stored.px(e), stored.py(e)};
   return g;
 }
-template <class Tag>
-KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(Tag tag, const StoredGeometries&, int, const PairModels& m,
-                                                     int ti, int tj, const OrientedBody& bi, const OrientedBody& bj,
-                                                     bool has_warm, double warm_angle) {
-  return pair_geometry(tag, m, ti, tj, bi, bj, has_warm, warm_angle);
-}
-KOKKOS_INLINE_FUNCTION ContactGeometry pair_geometry(TagTableStored tag, const StoredGeometries& stored, int e,
-                                                     const PairModels&, int, int, const OrientedBody&,
-                                                     const OrientedBody&, bool, double) {
-  return pair_geometry(tag, stored, e);
-}
 
 // Whether a pair type's contacts go to the exact solver (which wants the previous normal as its warm start).
 KOKKOS_INLINE_FUNCTION bool uses_solver(TagExact, const PairModels&, int) { return true; }
-KOKKOS_INLINE_FUNCTION bool uses_solver(TagTableStored, const PairModels&, int) { return false; }
 template <class Tag>
 KOKKOS_INLINE_FUNCTION bool uses_solver(Tag, const PairModels& m, int type) {
   return m.use_table[type] == 0;
@@ -127,11 +129,18 @@ KOKKOS_INLINE_FUNCTION OrientedBody body_of(const ParticleViews2D& p, const Part
   return {st.shape, st.position, st.angle, p.c(i), p.s(i)};
 }
 
-// Whether the circumscribed circles of i and j overlap (otherwise the pair has no contact): the test of the pair
-// kernel and of the stored geometries alike.
+// Whether the circumscribed circles of i and j overlap (otherwise the pair has no contact).
 KOKKOS_INLINE_FUNCTION bool circles_overlap(Vec2 xi, Vec2 xj, double reach) {
   const Vec2 d = xj - xi;
   return dot(d, d) < reach * reach;
+}
+// The pair kernel's test: computed, or (TagTableStored) as the stored geometries found it.
+template <class Tag>
+KOKKOS_INLINE_FUNCTION bool within_reach(Tag, const StoredGeometries&, int, Vec2 xi, Vec2 xj, double reach) {
+  return circles_overlap(xi, xj, reach);
+}
+KOKKOS_INLINE_FUNCTION bool within_reach(TagTableStored, const StoredGeometries& stored, int e, Vec2, Vec2, double) {
+  return stored.in_reach(e) != 0;
 }
 
 // Table 7-2 forces of every listed pair, i < j. `dt` advances the tangential history (0: evaluate only).
@@ -158,7 +167,7 @@ struct PairForce2DKernel {
       const int tj = p.shape(j);
       const ParticleState2D sj = load_state(p, models, j);
       const double reach = models.radius[ti] + models.radius[tj];
-      if (!circles_overlap(si.position, sj.position, reach)) {  // no contact: the history ends
+      if (!within_reach(tag, stored, e, si.position, sj.position, reach)) {  // no contact: the history ends
         list.hist(e, 2) = 0.0;
         continue;
       }

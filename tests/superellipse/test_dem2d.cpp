@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/superellipse/dem2d.hpp"
@@ -268,31 +269,30 @@ TEST(SuperellipseDem2D, TableForcesAgreeWithExact) {
   EXPECT_GT(force_error(0, 0, tbb), 0.3);  // the wrong shape's table
 }
 
-// The table contacts in vector loops before the pair kernel (host backends, one shape) against the same lookup one
-// contact at a time inside it: a lattice of randomly turned particles 0.93 D apart (every pair of neighbours
-// within reach, some overlapping, some apart beyond the table's margin), for a shape of each form of Eq. 7.7. The
-// two differ only where the vector loop places fused multiply-adds differently: at most 9e-18 of the largest force
-// at the start and 4e-15 after 300 steps (Serial, AVX-512); allowed 1e-12.
+// The table contacts in vector loops before the pair kernel (host backends) against the same lookup one contact
+// at a time inside it: a lattice of randomly turned particles 0.93 D apart (every pair of neighbours within
+// reach, some overlapping, some apart beyond the table's margin), for a shape of each form of Eq. 7.7 and for a
+// binary mixture (three tables; the A-B table with either particle first). The two differ only where the vector
+// loop places fused multiply-adds differently: at most 9e-18 of the largest force at the start and 4e-15 after
+// 300 steps (Serial, AVX-512); allowed 1e-12.
 TEST(SuperellipseDem2D, VectorTableContactsEqualOneAtATime) {
-  for (double eta : {1.5, 2.0, 2.5, 3.0}) {
-    const se::Shape s = shape_with_diameter(eta, 1.8);
-    se::Dem2DSetup setup = base_setup({s}, 0.3, 0.3, 9.81);
+  auto compare = [](se::Dem2DSetup setup, const std::string& what) {
     setup.method = se::ContactMethod::table;
-    setup.tables[0] = table_for(s, s);
     setup.width = 14 * kD;
     std::vector<se::Particle2D> ps;
     for (int r = 0; r < 12; ++r)
       for (int c = 0; c < 12; ++c) {
         se::Particle2D p;
         p.x = (1.0 + 0.93 * c) * kD, p.y = (0.6 + 0.93 * r) * kD, p.theta = std::fmod(2.39996 * (12 * r + c), 6.283);
+        p.shape = setup.shapes.size() == 2 ? (r * 7 + c * 3) % 5 < 2 : 0;
         ps.push_back(p);
       }
     se::SuperellipseDem2D vec(setup, ps);
     setup.vector_table_contacts = false;
     se::SuperellipseDem2D one(setup, ps);
     constexpr bool host = Kokkos::SpaceAccessibility<Kokkos::HostSpace, sievelab::MemSpace>::accessible;
-    EXPECT_EQ(vec.stores_table_geometries(), host);
-    EXPECT_FALSE(one.stores_table_geometries());
+    EXPECT_EQ(vec.stores_table_geometries(), host) << what;
+    EXPECT_FALSE(one.stores_table_geometries()) << what;
     auto worst_relative = [](const se::SuperellipseDem2D& a, const se::SuperellipseDem2D& b) {
       const auto fa = a.forces(), fb = b.forces();
       double scale = 0.0, diff = 0.0;
@@ -304,13 +304,25 @@ TEST(SuperellipseDem2D, VectorTableContactsEqualOneAtATime) {
       EXPECT_GT(scale, 0.0);
       return diff / scale;
     };
-    EXPECT_LT(worst_relative(vec, one), 1e-12) << "eta " << eta;
+    EXPECT_LT(worst_relative(vec, one), 1e-12) << what;
     vec.step(300);
     one.step(300);
-    EXPECT_LT(worst_relative(vec, one), 1e-12) << "eta " << eta << " after 300 steps";
+    EXPECT_LT(worst_relative(vec, one), 1e-12) << what << " after 300 steps";
     const auto pa = vec.particles(), pb = one.particles();
-    for (std::size_t k = 0; k < pa.size(); ++k) ASSERT_NEAR(pa[k].x, pb[k].x, 1e-12 * kD);
+    for (std::size_t k = 0; k < pa.size(); ++k) ASSERT_NEAR(pa[k].x, pb[k].x, 1e-12 * kD) << what;
+  };
+  for (double eta : {1.5, 2.0, 2.5, 3.0}) {
+    const se::Shape s = shape_with_diameter(eta, 1.8);
+    se::Dem2DSetup setup = base_setup({s}, 0.3, 0.3, 9.81);
+    setup.tables[0] = table_for(s, s);
+    compare(setup, "eta " + std::to_string(eta));
   }
+  const se::Shape a = shape_with_diameter(3.0, 1.0), b = shape_with_diameter(1.5, 3.0);  // Figure 7-15
+  se::Dem2DSetup mixture = base_setup({a, b}, 0.3, 0.3, 9.81);
+  mixture.tables[0] = table_for(a, a);
+  mixture.tables[1] = table_for(a, b);
+  mixture.tables[2] = table_for(b, b);
+  compare(mixture, "mixture");
 }
 
 // A tilted elongated ellipse dropped on the floor rocks. Rolling on the floor is damped only by the rolling
