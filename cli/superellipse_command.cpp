@@ -213,6 +213,7 @@ struct PackArgs {
   std::optional<double> eta, alpha, mu, lambda, width, target_height, fill_height, max_time;
   std::optional<std::string> model;
   std::optional<long long> seed;
+  bool table_beyond_validated_range = false;
 };
 
 std::string cpu_name() {
@@ -240,6 +241,7 @@ int run_pack(const PackArgs& a) {
   if (a.fill_height) spec.fill_height = *a.fill_height;
   if (a.max_time) spec.max_time = *a.max_time;
   if (a.model) spec.model = *a.model;
+  if (a.table_beyond_validated_range) spec.table_beyond_validated_range = true;
   if (a.seed) {
     if (*a.seed < 0) throw std::invalid_argument("superellipse pack: --seed must be >= 0");
     spec.seed = static_cast<std::uint64_t>(*a.seed);
@@ -315,6 +317,9 @@ void add_superellipse_command(CLI::App& app) {
   pack->add_option("--lambda", p->lambda, "override the table truncation lambda");
   pack->add_option("--model", p->model, "override the contact model: table or exact");
   pack->add_option("--seed", p->seed, "override the random seed");
+  pack->add_flag("--table-beyond-validated-range", p->table_beyond_validated_range,
+                 "use the table outside its validated range (with a warning) instead of the exact solver: for "
+                 "studies of the table itself");
   pack->add_option("--width", p->width, "override the box width (units of D)");
   pack->add_option("--target-height", p->target_height, "override the target bed height (units of D)");
   pack->add_option("--fill-height", p->fill_height, "override the generation height (units of D)");

@@ -22,6 +22,11 @@ double number(const std::string& src, const std::string& key, const toml::node& 
   fail(src, n, "'" + key + "' must be a number");
 }
 
+bool boolean(const std::string& src, const std::string& key, const toml::node& n) {
+  if (const auto* b = n.as_boolean()) return b->get();
+  fail(src, n, "'" + key + "' must be true or false");
+}
+
 std::string text(const std::string& src, const std::string& key, const toml::node& n) {
   if (const auto* s = n.as_string()) return s->get();
   fail(src, n, "'" + key + "' must be a string");
@@ -111,6 +116,10 @@ PackSpec parse_pack_scene(const std::string& content, const std::string& src) {
   top["pack"] = section("pack", {{"name", str(s.name, "pack.name")},
                                  {"model", str(s.model, "pack.model")},
                                  {"lambda", num(s.lambda, "pack.lambda")},
+                                 {"table_beyond_validated_range", Setter([&](const toml::node& n) {
+                                    s.table_beyond_validated_range =
+                                        boolean(src, "pack.table_beyond_validated_range", n);
+                                  })},
                                  {"table_cache", str(s.table_cache, "pack.table_cache")},
                                  {"seed", Setter([&](const toml::node& n) {
                                     const auto* i = n.as_integer();

@@ -20,6 +20,9 @@ struct PackSpec {
   std::string model = "table";                      // "table" or "exact"
   double lambda = 0.02;                             // Eq. 7.13 truncation of the tables
   bool vector_table_contacts = true;                // Dem2DSetup's (not a scene key: for benchmarks)
+  // Outside the table's validated range (validated_range.hpp) use the table anyway, with a warning, instead of
+  // the exact solver: for studies of the table itself (Figure 7-10a at lambda > 0.02), never for results.
+  bool table_beyond_validated_range = false;
   std::string table_cache;                          // directory of cached tables (empty: <out>/tables)
   std::uint64_t seed = 1;
 

@@ -214,11 +214,19 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
         models[pair_label(type)] = "exact";
         continue;
       }
-      if (d.model == ContactModel::exact_solver) {
+      const bool beyond = d.model == ContactModel::exact_solver;
+      if (beyond && !spec.table_beyond_validated_range) {
         models[pair_label(type)] = "exact (outside the table's validated range)";
         warnings.push_back(d.message);
         if (log) *log << "warning: " << d.message << "\n";
         continue;
+      }
+      if (beyond) {  // asked for (pack.table_beyond_validated_range): the table, and a warning that says so
+        const std::string msg = d.message.substr(0, d.message.find(" uses the exact")) +
+                                " uses the table all the same (pack.table_beyond_validated_range): its errors "
+                                "there are larger than the validated range's or unmeasured";
+        warnings.push_back(msg);
+        if (log) *log << "warning: " << msg << "\n";
       }
       std::filesystem::create_directories(table_dir);
       const FourierTableModel model = load_or_build_fourier_table(table_dir, pair, spec.lambda);
@@ -226,7 +234,8 @@ PackResult run_packing(const PackSpec& spec, const std::string& table_dir, std::
       setup.tables[type].n = grids.values.n;
       setup.tables[type].nodes = grids.interleaved;
       setup.tables[type].length_scale = 0.5 * D;
-      models[pair_label(type)] = "table (" + std::to_string(model.thesis_terms()) + " terms)";
+      models[pair_label(type)] = "table (" + std::to_string(model.thesis_terms()) + " terms" +
+                                 (beyond ? ", outside the validated range)" : ")");
     }
   const double table_seconds = seconds_since(t_tables);
 

@@ -63,7 +63,10 @@ TEST(SuperellipsePackScene, BadValuesNameTheirKey) {
   EXPECT_NE(error_of("[[shape]]\neta = 0.8\n").find("shape.eta"), std::string::npos);
   EXPECT_NE(error_of("[material]\nmu = \"high\"\n").find("material.mu"), std::string::npos);
   EXPECT_NE(error_of("[[shape]]\neta = 2\nfraction = 0.4\n").find("shape.fraction"), std::string::npos);
+  EXPECT_NE(error_of("[pack]\ntable_beyond_validated_range = \"yes\"\n").find("pack.table_beyond_validated_range"),
+            std::string::npos);
   EXPECT_EQ(error_of("[material]\nmu = 0.5\n[[shape]]\neta = 2.5\nalpha = 2\n"), "");
+  EXPECT_EQ(error_of("[pack]\ntable_beyond_validated_range = true\n"), "");
 }
 
 TEST(SuperellipsePackScene, ShippedScenesParse) {
@@ -145,6 +148,26 @@ TEST(SuperellipsePacking, OutsideTheTableRangeUsesTheExactSolverWithAWarning) {
   EXPECT_EQ(r.summary["pair_models"]["AA"].get<std::string>().rfind("exact", 0), 0u);
   ASSERT_EQ(r.summary["warnings"].size(), 1u);
   EXPECT_NE(r.summary["warnings"][0].get<std::string>().find("eta in [1.5, 3]"), std::string::npos);
+}
+
+// Asked for (pack.table_beyond_validated_range), the table is kept outside its range (here lambda = 0.05), and
+// the warning and the pair's model say so.
+TEST(SuperellipsePacking, TableBeyondItsRangeOnlyWhenAskedAndWithAWarning) {
+  se::PackSpec s = small_spec(1);
+  s.lambda = 0.05;
+  s.min_time = 0.0;
+  s.max_time = 0.02;
+  const se::PackResult plain = se::run_packing(s, table_dir(), nullptr);
+  EXPECT_EQ(plain.summary["pair_models"]["AA"].get<std::string>().rfind("exact", 0), 0u);
+  s.table_beyond_validated_range = true;
+  const se::PackResult r = se::run_packing(s, table_dir(), nullptr);
+  const std::string model = r.summary["pair_models"]["AA"].get<std::string>();
+  EXPECT_EQ(model.rfind("table", 0), 0u) << model;
+  EXPECT_NE(model.find("outside the validated range"), std::string::npos) << model;
+  ASSERT_EQ(r.summary["warnings"].size(), 1u);
+  const std::string w = r.summary["warnings"][0].get<std::string>();
+  EXPECT_NE(w.find("lambda = 0.05"), std::string::npos) << w;
+  EXPECT_NE(w.find("uses the table all the same"), std::string::npos) << w;
 }
 
 TEST(SuperellipsePacking, OutsideTheSolverRangeIsRefused) {
