@@ -190,9 +190,27 @@ struct CellSort {
   View<const int*> cell_count;
 };
 
+// Bins of the cell sort: the key is the bin. Kokkos::BinSort places a bin's rows by atomics, so on a
+// multi-threaded host backend they land in any order; there each bin's few rows are then sorted by their
+// index (operator(): BinSort's within-bin sort compares row indices), so that the order, and every sum taken
+// in it afterwards, is the same in every run. (Serial places them in index order already; on a GPU the force
+// sums use atomics anyway, so the extra pass would buy nothing there.)
+struct CellBins {
+  int bins;
+  template <class Keys>
+  KOKKOS_INLINE_FUNCTION int bin(Keys& keys, const int& i) const {
+    return keys(i);
+  }
+  KOKKOS_INLINE_FUNCTION int max_bins() const { return bins; }
+  template <class Keys, class I1, class I2>
+  KOKKOS_INLINE_FUNCTION bool operator()(Keys&, I1& i1, I2& i2) const {
+    return i1 < i2;
+  }
+};
+
 // Rows flagged in `drop` (non-zero; an empty view drops none) go to one extra bin after the last cell, so
 // the first np − dropped rows of the permutation are the kept particles in cell order. The sort is stable
-// on Serial (rows of a cell keep their order), which the bit-for-bit batching relies on.
+// (rows of a cell keep their order) on host backends (CellBins), which the bit-for-bit batching relies on.
 // With `rows`, entry k is row rows(k) (a partial rebuild): x is read there, `scene` and `drop` at k.
 inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, const IntView& scene, int np,
                              const IntView& drop = IntView(), const IntView& rows = IntView()) {
@@ -208,8 +226,9 @@ inline CellSort sort_by_cell(const CellGrid& g, const VecView& x, const IntView&
                       ? dropped_bin
                       : g.scene_base(scene(k)) + g.index(g.coord(0, x(i, 0)), g.coord(1, x(i, 1)), g.coord(2, x(i, 2)));
       });
-  Kokkos::BinSort<KeyView, Kokkos::BinOp1D<KeyView>> sorter(
-      keys, Kokkos::BinOp1D<KeyView>(g.total() + 1, 0, g.total() + 1), false);
+  const bool threads_race = kHostMemory && ExecSpace().concurrency() > 1;
+  // (bins: the cells, the dropped rows' bin and one empty bin, as many as BinOp1D gave before)
+  Kokkos::BinSort<KeyView, CellBins> sorter(keys, CellBins{g.total() + 2}, threads_race);
   sorter.create_permute_vector();
   return {sorter.get_permute_vector(), sorter.get_bin_offsets(), sorter.get_bin_count()};
 }

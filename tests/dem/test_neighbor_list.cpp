@@ -183,3 +183,33 @@ TEST(NeighborList, PackedHistoryRemapsAsTheList) {
     EXPECT_GT(checked, 3 * n * cap / 2);
   }
 }
+
+// The cell sort keeps each cell's rows in index order on host backends with any number of threads (CellBins,
+// kokkos_kernels/neighbor_list.hpp), as Serial does by construction: the permutation is then the one of a stable
+// sort by cell key, so runs repeat bit for bit (tests/superellipse/test_packing.cpp relies on it on OpenMP).
+// 20 000 random points in few, crowded cells, so that threads race for the same cells.
+TEST(NeighborList, CellSortIsStableOnHostBackends) {
+  if (!kHostMemory) GTEST_SKIP() << "on a GPU the force sums use atomics: the sort's order is not kept there";
+  const int n = 20000;
+  Box box;
+  for (int a = 0; a < 3; ++a) box.lo[a] = 0.0, box.hi[a] = 1.0;
+  VecView x("x", n);
+  IntView scene("scene", n);  // zero: one scene
+  auto hx = Kokkos::create_mirror_view(x);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) hx(i, a) = U(rng);
+  Kokkos::deep_copy(x, hx);
+  const CellGrid grid = make_cell_grid(box, x, n, 0.2);  // about 125 cells, 160 rows each
+  const CellSort sorted = sort_by_cell(grid, x, scene, n);
+  auto perm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sorted.perm);
+  auto key = [&](int i) { return grid.index(grid.coord(0, hx(i, 0)), grid.coord(1, hx(i, 1)), grid.coord(2, hx(i, 2))); };
+  std::vector<int> expected(n);
+  for (int i = 0; i < n; ++i) expected[i] = i;
+  std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return key(a) < key(b); });
+  long differ = 0;
+  for (int k = 0; k < n; ++k) differ += static_cast<int>(perm(k)) != expected[k];
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(grid.total(), 50);
+}

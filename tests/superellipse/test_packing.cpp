@@ -96,28 +96,20 @@ TEST(SuperellipsePacking, GeneratedParticlesDoNotOverlap) {
     }
 }
 
-// Bit for bit with one thread. With several threads (OpenMP) the cell sort of the neighbour list is not stable
-// (Kokkos::BinSort places a cell's particles by atomics, kokkos_kernels/neighbor_list.hpp), so the order of the
-// force sums, and after many steps the bed, differ by round-off grown in the settling; there the same seed must
-// give the same bed statistically: packing fraction within 0.03 and C within 0.5 (two runs of this 55-particle
-// bed on 2 threads differed by 0.0013 and 0.08).
+// Bit for bit, also with several threads: the cell sort keeps each cell's rows in index order on every host
+// backend (CellBins, kokkos_kernels/neighbor_list.hpp), so every sum runs in the same order in every run.
 TEST(SuperellipsePacking, SmallPackingReproduciblePerSeed) {
   const se::PackResult a = se::run_packing(small_spec(3), table_dir(), nullptr);
   const se::PackResult b = se::run_packing(small_spec(3), table_dir(), nullptr);
   const se::PackResult c = se::run_packing(small_spec(4), table_dir(), nullptr);
   ASSERT_EQ(a.particles.size(), b.particles.size());
-  if (Kokkos::DefaultExecutionSpace().concurrency() == 1) {
-    for (std::size_t i = 0; i < a.particles.size(); ++i) {
-      EXPECT_EQ(a.particles[i].x, b.particles[i].x);
-      EXPECT_EQ(a.particles[i].y, b.particles[i].y);
-      EXPECT_EQ(a.particles[i].theta, b.particles[i].theta);
-    }
-    EXPECT_EQ(a.summary["packing_fraction"], b.summary["packing_fraction"]);
-    EXPECT_EQ(a.summary["coordination_number"], b.summary["coordination_number"]);
-  } else {
-    EXPECT_NEAR(a.summary["packing_fraction"].get<double>(), b.summary["packing_fraction"].get<double>(), 0.03);
-    EXPECT_NEAR(a.summary["coordination_number"].get<double>(), b.summary["coordination_number"].get<double>(), 0.5);
+  for (std::size_t i = 0; i < a.particles.size(); ++i) {
+    EXPECT_EQ(a.particles[i].x, b.particles[i].x);
+    EXPECT_EQ(a.particles[i].y, b.particles[i].y);
+    EXPECT_EQ(a.particles[i].theta, b.particles[i].theta);
   }
+  EXPECT_EQ(a.summary["packing_fraction"], b.summary["packing_fraction"]);
+  EXPECT_EQ(a.summary["coordination_number"], b.summary["coordination_number"]);
   EXPECT_NE(a.particles[0].x, c.particles[0].x);
   // A settled bed: dense, connected, about the target height, no failed contacts, table used.
   const double phi = a.summary["packing_fraction"].get<double>();
