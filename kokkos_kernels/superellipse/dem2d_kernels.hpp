@@ -218,9 +218,8 @@ struct ContactCount2DKernel {
       const int j = list.neigh(e);
       const int tj = p.shape(j);
       const ParticleState2D sj = load_state(p, models, j);
-      const Vec2 d = sj.position - si.position;
       const double reach = models.radius[ti] + models.radius[tj];
-      if (dot(d, d) >= reach * reach) continue;
+      if (!circles_overlap(si.position, sj.position, reach)) continue;
       const Vec2 n_old{list.hist(e, 0), list.hist(e, 1)};
       const bool has_warm = n_old.x != 0.0 || n_old.y != 0.0;
       const double warm =
