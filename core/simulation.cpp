@@ -41,21 +41,26 @@ void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, con
                   int min_blocks = 0) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    // Dynamic schedule: rows are sorted by cell, so the dense bed sits at one end of the index range and a
-    // static split would give one thread most of the contacts (ignored on GPUs).
-    using Dynamic = Kokkos::Schedule<Kokkos::Dynamic>;
+    // Host threads: a static schedule. Contributions to partners go into per-thread copies of the force
+    // arrays (the duplicated ScatterView), so a row's contributions must land in the same thread's copy in
+    // every run for the copies to sum to the same bits: a dynamic schedule hands the rows to whichever
+    // thread is free and made OpenMP runs differ in the last bits from 4 threads on (tests/dem/
+    // test_kick_drift.cpp). The static split balances less well (the rows are sorted by cell, the dense bed at
+    // one end), but this path is the fallback for lists that allow neither regions nor blocks
+    // (Simulation::use_pair_blocks), where it costs little (SimOptions::pair_blocks). GPUs ignore it.
+    using Schedule = Kokkos::Schedule<Kokkos::Static>;
     (void)min_blocks;  // host backends: no launch bounds
 #ifdef KOKKOS_ENABLE_CUDA
     if (min_blocks == 2) {
-      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 2>>(0, np), k, out);
+      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 2>>(0, np), k, out);
       return;
     }
     if (min_blocks == 4) {
-      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic, Kokkos::LaunchBounds<256, 4>>(0, np), k, out);
+      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 4>>(0, np), k, out);
       return;
     }
 #endif
-    reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Dynamic>(0, np), k, out);
+    reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule>(0, np), k, out);
   };
   with_tag_2<Tag>(a, b, run);
 }

@@ -15,9 +15,10 @@
 // Against the duplicated ScatterView of OpenMP this saves, every step, the reset and the reduction of one
 // copy of the force and torque arrays per thread (O(threads · N) memory traffic, and the copies' memory;
 // 23 % of a 2-thread step of scene "settle" at N = 40 000, perf, 2026-12-20), and for given rows and list
-// every row's sum is taken in an order that does not depend on the threads (OpenMP runs still differ by
-// round-off: the cell sort fills a cell in the threads' order, so the rows themselves vary). A list with a long pair (a periodic z axis, a
-// scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then.
+// every row's sum is taken in an order that does not depend on the threads (and the cell sort is stable on
+// host threads, neighbor_list.hpp, so the rows are the same too). A list with a long pair (a periodic z axis,
+// a scene not sorted by cell) gives few blocks, and the caller keeps the ScatterView then (with a static
+// schedule, so that runs repeat bit for bit there as well: reduce_max_2 in core/simulation.cpp).
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <vector>
