@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Copies what a dataset keeps of a sweep folder into data/: the manifest (sweep.json), the table
 # (results.csv), the failures (failed.json) and, per finished or failed case, its summary.json,
-# sweep_case.json, error.json and pass records (percolation_passes.csv). Snapshots, checkpoints, logs and
+# sweep_case.json, error.json, case_failed.json (the sweep's record of a failure, which --collect-only
+# reads) and pass records (percolation_passes.csv). Snapshots, checkpoints, logs and
 # time series stay behind. The copy is itself a sweep folder: `sievelab sweep --collect-only DST` rebuilds
 # its table, and a sweep run on a copy of it (cp -r DST runs/NAME; sievelab sweep FILE --out runs/NAME)
 # runs only the cases still missing.
@@ -16,9 +17,9 @@ cp "$SRC/sweep.json" "$SRC/results.csv" "$DST/"
 n=0
 for c in "$SRC"/cases/*/; do
   id=$(basename "$c")
-  [ -f "$c/summary.json" ] || [ -f "$c/error.json" ] || continue  # not run, or interrupted
+  [ -f "$c/summary.json" ] || [ -f "$c/case_failed.json" ] || continue  # not run, or interrupted
   mkdir -p "$DST/cases/$id"
-  for f in summary.json sweep_case.json error.json percolation_passes.csv; do
+  for f in summary.json sweep_case.json error.json case_failed.json percolation_passes.csv; do
     [ -f "$c/$f" ] && cp "$c/$f" "$DST/cases/$id/"
   done
   n=$((n + 1))
