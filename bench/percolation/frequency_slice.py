@@ -16,9 +16,16 @@ import sys
 def main(argv):
     if len(argv) != 4:
         sys.exit(__doc__)
-    source, frequency, target = argv[1], float(argv[2]), argv[3]
-    with open(source, newline="") as f:
-        rows = list(csv.DictReader(f))
+    source, target = argv[1], argv[3]
+    try:
+        frequency = float(argv[2])
+    except ValueError:
+        sys.exit(f"frequency '{argv[2]}' is not a number (Hz)")
+    try:
+        with open(source, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"{source}: {e.strerror}")
     if not rows:
         sys.exit(f"{source}: no rows")
     column = "param.walls.floor.vibration.frequency"
