@@ -11,7 +11,7 @@
 #    build of finite-size particles) for 5 doubles per atom where the kernel stores 6 (x, y, z, type,
 #    radius, and the id): 5 -> 6 (found by the issue's author; without it the build kernel overruns).
 #  - the KOKKOS styles that a granular run does not use are left out (moved aside), so that nvcc compiles
-#    23 KOKKOS files instead of 127 (on the 2-core development machine the build took 45 min at nice 19 with the
+#    24 KOKKOS files instead of 127 (on the 2-core development machine the build took 45 min at nice 19 with the
 #    cores mostly free, 2 h when they were shared with other runs).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -26,15 +26,17 @@ if [ -z "$SRC" ]; then
   SRC=$(ls -d lammps-*/ | head -1)
 fi
 cd "$SRC"
+# the KOKKOS styles a granular run needs (verlet_kokkos: the KOKKOS package refuses any other run style)
+keep=" kokkos atom_kokkos atom_map_kokkos atom_vec_kokkos comm_kokkos comm_tiled_kokkos min_kokkos
+  min_linesearch_kokkos neighbor_kokkos neigh_list_kokkos neigh_bond_kokkos fix_nh_kokkos nbin_kokkos npair_kokkos
+  npair_halffull_kokkos domain_kokkos modify_kokkos fix_minimize_kokkos atom_vec_sphere_kokkos atom_vec_atomic_kokkos
+  verlet_kokkos pair_gran_hooke_history_kokkos fix_nve_sphere_kokkos fix_neigh_history_kokkos "
+kept() { echo "$keep" | tr -s ' \n' '\n' | grep -qx "$1"; }
 if [ ! -d pruned ]; then
   mkdir pruned
-  keep=" kokkos atom_kokkos atom_map_kokkos atom_vec_kokkos comm_kokkos comm_tiled_kokkos min_kokkos
-    min_linesearch_kokkos neighbor_kokkos neigh_list_kokkos neigh_bond_kokkos fix_nh_kokkos nbin_kokkos npair_kokkos
-    npair_halffull_kokkos domain_kokkos modify_kokkos fix_minimize_kokkos atom_vec_sphere_kokkos atom_vec_atomic_kokkos
-    pair_gran_hooke_history_kokkos fix_nve_sphere_kokkos fix_neigh_history_kokkos "
   for f in src/KOKKOS/*.cpp; do
     b=$(basename "$f" .cpp)
-    echo "$keep" | tr -s ' \n' '\n' | grep -qx "$b" && continue
+    kept "$b" && continue
     mv "$f" pruned/
     [ -e "src/KOKKOS/$b.h" ] && mv "src/KOKKOS/$b.h" pruned/
   done
@@ -43,6 +45,12 @@ if [ ! -d pruned ]; then
   [ "$(grep -c 'BuildFunctorSize<.*atoms_per_bin \* 6 \*' src/KOKKOS/npair_kokkos.cpp)" -eq 2 ] ||
     { echo "the npair_kokkos.cpp fix did not apply" >&2; exit 1; }
 fi
+# a tree pruned with an older keep list gets back what the list now keeps
+for f in pruned/*.cpp; do
+  [ -e "$f" ] || continue
+  b=$(basename "$f" .cpp)
+  if kept "$b"; then mv "$f" src/KOKKOS/; [ -e "pruned/$b.h" ] && mv "pruned/$b.h" src/KOKKOS/; fi
+done
 export PATH=/usr/local/cuda/bin:$PATH
 cmake -S cmake -B build-kk -DCMAKE_BUILD_TYPE=Release -DPKG_KOKKOS=ON -DPKG_GRANULAR=ON -DEXTERNAL_KOKKOS=ON \
   -DKokkos_ROOT="$KOKKOS" -DCMAKE_CXX_COMPILER="$ROOT/.deps/kokkos-3.4.01-src/bin/nvcc_wrapper" -DBUILD_MPI=OFF \
