@@ -10,7 +10,7 @@ vibrating since 0.70 s) and reports:
   the spheres in that layer at the drive frequency, over the floor's velocity amplitude A*omega (1 for a
   bed that moves with its floor as a rigid block; a peak above 1 is a resonance of the bed);
 - the largest bed-bed contact force during the window against the largest in the settled bed at rest
-  (t < 0.70 s), by Hertz (DESIGN.md, Eq. 3.3: F = K d^1.5, K = 2E sqrt(R)/(3(1-s^2))) from the overlaps;
+  (t = 0.55-0.70 s), by Hertz (DESIGN.md, Eq. 3.3: F = K d^1.5, K = 2E sqrt(R)/(3(1-s^2))) from the overlaps;
 - the overlap that force would put on a fine of 0.9 mm pinched between two bed spheres (case 0047's
   size), by the same law; the sweep stops a case at 40 % of the fine's diameter.
 """
@@ -70,22 +70,19 @@ def analyse(rundir):
     m = re.search(r"E([0-9.e+-]+)_f([0-9.]+)$", rundir.rstrip("/"))
     E, f = float(m.group(1)), float(m.group(2))
     s = json.load(open(os.path.join(rundir, "summary.json")))
-    A = s["parameters"]["walls"]["floor"]["vibration"]["amplitude"] if "parameters" in s else None
+    A = s["parameters"]["walls"]["floor"]["vibration"]["amplitude"]
     snaps = sorted(glob.glob(os.path.join(rundir, "snapshots", "*.h5")))
     frames = [read(p) for p in snaps]
     rest = [fr for fr in frames if 0.55 <= fr[0] < VIB_START]
     win = [fr for fr in frames if WINDOW[0] <= fr[0] <= WINDOW[1]]
     omega = 2.0 * math.pi * f
     # layers by height in the first window frame, followed by particle id
-    t0, ids0, x0, _, r0, box = win[0]
+    _, ids0, x0, _, r0, _ = win[0]
     bed_top = x0[:, 2].max()
-    order = {int(i): k for k, i in enumerate(ids0)}
     layers = {"top": x0[:, 2] > bed_top - 2 * 2 * r0.max(),
               "middle": np.abs(x0[:, 2] - 0.5 * bed_top) < 2 * r0.max()}
     t = np.array([fr[0] for fr in win]) - VIB_START
     out = {"run": rundir, "E_Pa": E, "f_Hz": f, "bed_top_m": round(float(bed_top), 4), "frames_in_window": len(win)}
-    if A is None:
-        A = 0.3 * 9.81 / omega ** 2
     out["amplitude_m"] = A
     out["peak_acceleration_g"] = round(A * omega ** 2 / 9.81, 3)
     for name, mask in layers.items():
