@@ -10,7 +10,7 @@ vibrating since 0.70 s) and reports:
   the spheres in that layer at the drive frequency, over the floor's velocity amplitude A*omega (1 for a
   bed that moves with its floor as a rigid block; a peak above 1 is a resonance of the bed);
 - the largest bed-bed contact force during the window against the largest in the settled bed at rest
-  (t = 0.55-0.70 s), by Hertz (DESIGN.md, Eq. 3.3: F = K d^1.5, K = 2E sqrt(R)/(3(1-s^2))) from the overlaps;
+  (the last 0.15 s before the floor starts), by Hertz (DESIGN.md, Eq. 3.3: F = K d^1.5, K = 2E sqrt(R)/(3(1-s^2))) from the overlaps;
 - the overlap that force would put on a fine of 0.9 mm pinched between two bed spheres (case 0047's
   size), by the same law; the sweep stops a case at 40 % of the fine's diameter.
 """
@@ -19,20 +19,17 @@ import glob
 import json
 import math
 import os
-import re
 
 import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 
-POISSON = 0.3      # vibrated_base.toml
-VIB_START = 0.70   # s, vibrated_base.toml
-WINDOW = (1.0, 1.5)  # s; the runs last 1.5 s
+WINDOW = (1.0, 1.5)  # s; bed_resonance.sh runs 1.5 s, the floor vibrating from 0.70 s
 FINE_D = 0.0009016  # m, d/D = 0.077 (case 0047)
 
 
-def hertz_k(E, r_bar):
-    return 2.0 * E * math.sqrt(r_bar) / (3.0 * (1.0 - POISSON ** 2))
+def hertz_k(E, poisson, r_bar):
+    return 2.0 * E * math.sqrt(r_bar) / (3.0 * (1.0 - poisson ** 2))
 
 
 def read(snap):
@@ -42,10 +39,10 @@ def read(snap):
                 p["radius/value"][0], p["box/edges/value"][0])
 
 
-def overlaps(ids, x, r, box):
+def overlaps(ids, x, r, box, n_bed):
     """Overlaps of all touching pairs of bed spheres (periodic in x and y); the one sphere inserted at 0.6 s
-    (the scene's "fine", id >= 5000) is left out, its landing is not the bed's load."""
-    keep = ids < 5000
+    (the scene's "fine", id >= n_bed) is left out, its landing is not the bed's load."""
+    keep = ids < n_bed
     x, r = x[keep], r[keep]
     lo = x.min(0)
     y = x - lo
@@ -67,13 +64,14 @@ def amplitude_at(t, v, omega):
 
 
 def analyse(rundir):
-    m = re.search(r"E([0-9.e+-]+)_f([0-9.]+)$", rundir.rstrip("/"))
-    E, f = float(m.group(1)), float(m.group(2))
-    s = json.load(open(os.path.join(rundir, "summary.json")))
-    A = s["parameters"]["walls"]["floor"]["vibration"]["amplitude"]
+    par = json.load(open(os.path.join(rundir, "summary.json")))["parameters"]
+    vib = par["walls"]["floor"]["vibration"]
+    A, f, vib_start = vib["amplitude"], float(vib["frequency"]), vib["start"]
+    E, poisson = par["materials"]["glass"]["youngs_modulus"], par["materials"]["glass"]["poisson"]
+    n_bed = par["classes"]["bed"]["count"]
     snaps = sorted(glob.glob(os.path.join(rundir, "snapshots", "*.h5")))
     frames = [read(p) for p in snaps]
-    rest = [fr for fr in frames if 0.55 <= fr[0] < VIB_START]
+    rest = [fr for fr in frames if vib_start - 0.15 <= fr[0] < vib_start]
     win = [fr for fr in frames if WINDOW[0] <= fr[0] <= WINDOW[1]]
     omega = 2.0 * math.pi * f
     # layers by height in the first window frame, followed by particle id
@@ -81,22 +79,19 @@ def analyse(rundir):
     bed_top = x0[:, 2].max()
     layers = {"top": x0[:, 2] > bed_top - 2 * 2 * r0.max(),
               "middle": np.abs(x0[:, 2] - 0.5 * bed_top) < 2 * r0.max()}
-    t = np.array([fr[0] for fr in win]) - VIB_START
+    t = np.array([fr[0] for fr in win]) - vib_start
     out = {"run": rundir, "E_Pa": E, "f_Hz": f, "bed_top_m": round(float(bed_top), 4), "frames_in_window": len(win)}
     out["amplitude_m"] = A
     out["peak_acceleration_g"] = round(A * omega ** 2 / 9.81, 3)
     for name, mask in layers.items():
-        sel = set(int(i) for i in ids0[mask])
-        vz = []
-        for _, ids, _, v, _, _ in win:
-            keep = np.array([int(i) in sel for i in ids])
-            vz.append(v[keep, 2].mean())
+        sel = ids0[mask]
+        vz = [v[np.isin(ids, sel), 2].mean() for _, ids, _, v, _, _ in win]
         out[f"transmissibility_{name}"] = round(amplitude_at(t, np.array(vz), omega) / (A * omega), 3)
     R = r0.max()
-    k_bed = hertz_k(E, R / 2.0)
+    k_bed = hertz_k(E, poisson, R / 2.0)
     # contact forces over all frames of each period: the largest, and the 99.9th percentile
-    f_rest_all = k_bed * np.concatenate([overlaps(fr[1], fr[2], fr[4], fr[5]) for fr in rest]) ** 1.5
-    f_dyn_all = k_bed * np.concatenate([overlaps(fr[1], fr[2], fr[4], fr[5]) for fr in win]) ** 1.5
+    f_rest_all = k_bed * np.concatenate([overlaps(fr[1], fr[2], fr[4], fr[5], n_bed) for fr in rest]) ** 1.5
+    f_dyn_all = k_bed * np.concatenate([overlaps(fr[1], fr[2], fr[4], fr[5], n_bed) for fr in win]) ** 1.5
     f_rest, f_dyn = float(f_rest_all.max()), float(f_dyn_all.max())
     out["bed_force_at_rest_N"] = {"max": round(f_rest, 3), "p99.9": round(float(np.percentile(f_rest_all, 99.9)), 3),
                                   "mean": round(float(f_rest_all.mean()), 4)}
@@ -104,7 +99,7 @@ def analyse(rundir):
                                    "mean": round(float(f_dyn_all.mean()), 4)}
     out["max_force_amplification"] = round(f_dyn / f_rest, 2)
     r_fine = FINE_D / 2.0
-    k_fine = hertz_k(E, r_fine * R / (r_fine + R))
+    k_fine = hertz_k(E, poisson, r_fine * R / (r_fine + R))
     out["fine_overlap_at_that_force_pct"] = round(100.0 * (f_dyn / k_fine) ** (2.0 / 3.0) / FINE_D, 1)
     out["fine_overlap_at_rest_force_pct"] = round(100.0 * (f_rest / k_fine) ** (2.0 / 3.0) / FINE_D, 1)
     return out
