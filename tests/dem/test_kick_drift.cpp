@@ -44,6 +44,9 @@ SystemSpec falling_spheres() {
 
 namespace {
 void expect_chunked_equals_rows(bool lock_rotation) {
+  // A GPU launches the row kernel for both settings, and its atomic force sums make two identical runs
+  // differ in round-off: there is no second kernel to compare (the CUDA run of 2026-12-21 showed it).
+  if (!kHost) GTEST_SKIP() << "GPU backends launch the row-at-a-time kick-drift only";
   const SystemSpec spec = falling_spheres();
   SimOptions o = test_options();
   o.lock_rotation = lock_rotation;

@@ -19,6 +19,15 @@ using namespace sievelab;
 using namespace sievelab::test;
 
 namespace {
+// Pair blocks and regions are a host backend's way of summing pair forces without per-thread copies of
+// the force arrays (Simulation::use_pair_blocks); a GPU sums with atomics and never plans them, so the
+// tests of the simulation's own plan and of its forces through blocks have nothing to test there. (The
+// planning functions themselves are host code and are tested on every backend.)
+constexpr bool kHostBackend = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+constexpr const char* kHostOnly = "GPU backends sum pair forces with atomics: no blocks are planned";
+}  // namespace
+
+namespace {
 
 // 3000 random spheres of radii 0.25-1 mm (1:4) in a box periodic in x and y, overlapping where they fall.
 SystemSpec random_bed() {
@@ -100,6 +109,7 @@ void expect_disjoint_blocks(const Simulation& sim) {
 }  // namespace
 
 TEST(PairBlocks, BlocksOfOneColorWriteDisjointRows) {
+  if (!kHostBackend) GTEST_SKIP() << kHostOnly;
   Simulation sim(random_bed(), options(1));
   sim.evaluate_forces();
   expect_disjoint_blocks(sim);
@@ -134,6 +144,7 @@ namespace {
 // (`split`: the blocks' cut, SimOptions::pair_block_split; 0: the plan's. `regions`: SimOptions::pair_regions,
 // 0: colors of blocks only)
 void expect_forces_equal_the_scatter_path(int split, int regions = 0) {
+  if (!kHostBackend) GTEST_SKIP() << kHostOnly;
   const SystemSpec bed = random_bed();
   Simulation a(bed, options(0)), b(bed, options(1, split, regions));
   a.evaluate_forces();
@@ -204,6 +215,7 @@ std::vector<long> expect_disjoint_regions(const Simulation& sim, const PairBlock
 }  // namespace
 
 TEST(PairRegions, RegionsWriteDisjointRowsAndShareTheWork) {
+  if (!kHostBackend) GTEST_SKIP() << kHostOnly;
   Simulation sim(random_bed(), options(1, 0, 2));
   sim.evaluate_forces();
   ASSERT_EQ(sim.pair_block_plan().regions, 2);  // the simulation's own plan
