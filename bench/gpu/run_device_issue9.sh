@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # What the issue-9 device calls run (from the repository root on the GPU machine, with build-cuda/cli,
 # build-cuda/tests, build-cuda/bench and build-cuda/libs carried there; scripts/device/pack.sh --backend cuda):
-#   bench/gpu/run_device_issue9.sh tests    every CUDA test executable (DEM and run suites in TEST_SHARDS shards;
-#                                           RUN_TESTS_FILTER=gtest filter for those two)
+#   bench/gpu/run_device_issue9.sh tests    every CUDA test executable, in turn (RUN_TESTS_FILTER: a gtest filter)
 #   bench/gpu/run_device_issue9.sh settle   the dense settle scene at N = 10k .. 8M and the copy bandwidth
 #   bench/gpu/run_device_issue9.sh batch "1 8 64" [t1 t2]   batched percolation cases per hour
 #   bench/gpu/run_device_issue9.sh profile "1 8 64" [duration]  time by phase of short batched percolation runs
@@ -21,26 +20,17 @@ export LD_LIBRARY_PATH=$PWD/build-cuda/libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$OUT/gpu.txt" 2>&1
 case "${1:?tests|settle|batch}" in
   tests)
-    # every test executable of the CUDA build. The DEM and run suites are long runs of small scenes (each
-    # launch-bound, none fills the GPU): TEST_SHARDS gtest shards of each run side by side, so the wall time
-    # is about that of the longest test (VibratingWall, ~220 s) rather than the sum; the host-code suites
-    # run one after another beside them. Each executable's log and gtest XML, and rc.txt, go to $OUT.
-    shards=${TEST_SHARDS:-4}
-    for exe in build-cuda/tests/sievelab_dem_tests build-cuda/tests/run/sievelab_run_tests; do
+    # every test executable of the CUDA build, one after another. Side by side they are slower, not faster:
+    # processes on one GPU time-slice it, and on an H200 (2026-12-21) ten at once made each test 4-5x
+    # slower (the DEM suite alone takes 100 s). Each executable's log and gtest XML, and rc.txt, go to $OUT.
+    for exe in build-cuda/tests/sievelab_dem_tests build-cuda/tests/run/sievelab_run_tests \
+               $(find build-cuda/tests -mindepth 2 -maxdepth 2 -type f -perm -u+x \( -name 'sievelab_*_tests' -o -name 'test_*' \) \
+                 ! -name sievelab_run_tests | sort); do
       name=$(basename "$exe")
-      for ((i = 0; i < shards; i++)); do
-        (GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$i timeout "${TEST_TIMEOUT:-400}" "$exe" \
-           --gtest_filter="${RUN_TESTS_FILTER:-*}" --gtest_output="xml:$OUT/${name}_$i.xml" > "$OUT/${name}_$i.txt" 2>&1
-         echo "$name shard $i rc $?" >> "$OUT/rc.txt") &
-      done
-    done
-    for exe in $(find build-cuda/tests -maxdepth 2 -type f -perm -u+x \( -name 'sievelab_*_tests' -o -name 'test_*' \) \
-                 ! -name sievelab_dem_tests ! -name sievelab_run_tests | sort); do
-      name=$(basename "$exe")
-      timeout "${TEST_TIMEOUT:-400}" "$exe" > "$OUT/$name.txt" 2>&1
+      timeout "${TEST_TIMEOUT:-400}" "$exe" --gtest_filter="${RUN_TESTS_FILTER:-*}" --gtest_output="xml:$OUT/$name.xml" \
+        > "$OUT/$name.txt" 2>&1
       echo "$name rc $?" >> "$OUT/rc.txt"
-    done
-    wait ;;
+    done ;;
   settle)
     build-cuda/bench/bench_copy_bandwidth 4096 > "$OUT/copy.json" 2>&1
     for spec in "10000 4000" "100000 2000" "1000000 600" "4000000 300" "8000000 200"; do
