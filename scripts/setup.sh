@@ -134,8 +134,8 @@ case "$BACKEND" in
   openmptarget)
     # clang 14 knows no sm_90 and embeds an nvlink'ed cubin: it compiles the device code for sm_80
     # (Kokkos_ARCH_AMPERE80 gives -Xopenmp-target -march=sm_80), and the shim's ptxas/nvlink (from CUDA 13)
-    # assemble and link that PTX for sm_90. No Kokkos patch is needed for this backend
-    # (scripts/kokkos-patches touch CUDA-only files and add HOPPER90). The same flags go to sievelab below.
+    # assemble and link that PTX for sm_90. No Kokkos patch is needed to compile for this backend;
+    # scripts/kokkos-patches/0006 sizes its range reductions' grid (speed). The same flags go to sievelab below.
     CUDA_HOME=${CUDA_HOME:-/usr/local/cuda}
     [ -x "$CUDA_HOME/bin/ptxas" ] || { echo "setup.sh: --backend openmptarget needs ptxas/nvlink at $CUDA_HOME/bin" >&2; exit 1; }
     command -v clang++-14 >/dev/null || { echo "setup.sh: --backend openmptarget needs clang++-14" >&2; exit 1; }
