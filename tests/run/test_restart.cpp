@@ -5,6 +5,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -61,10 +62,12 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
   } else {
     // Threads and GPUs sum contact forces in a varying order, and the bed's dynamics amplify that
     // round-off (a fixed bound of 1e-8 m passed in one run on an H200 and failed in the next, at 1.65e-8 m).
-    // The yardstick is the spread the backend itself gives: a second uninterrupted run. A resume that lost
-    // or changed state (the contact history, a velocity, the vibration phase) would differ by far more
-    // than two honest runs do; the factor 20 leaves room for the chaos to grow from an earlier or later
-    // first difference, and the floor of 1 nm for two runs that happen to agree exactly.
+    // The yardstick is the spread the backend itself gives: a second uninterrupted run, whose difference
+    // from the first starts at the first step, as the resumed run's does. A resume that lost state moves
+    // the bed far more: a lost contact history, 25-90 times round-off in a vibrated bed
+    // (Checkpoint.LostHistoryIsFarAboveRoundOff). The factor 5 leaves room for the chaos to grow more in
+    // one run than in another (that test uses 3), and the floor of 1 nm covers two runs that happen to
+    // agree exactly.
     RunOptions c = a;
     c.out_dir = test::scratch_dir("whole-again");
     ASSERT_TRUE(run_scene(scene, c).completed);
@@ -76,7 +79,9 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
         spread = std::max(spread, std::abs(fa.position[i][k] - fc.position[i][k]));
         resumed = std::max(resumed, std::abs(fa.position[i][k] - fb.position[i][k]));
       }
-    EXPECT_LE(resumed, std::max(20 * spread, 1e-9)) << "largest position difference: resumed " << resumed
+    std::printf("[ restart ] largest position difference: resumed %.3g m, two uninterrupted runs %.3g m\n", resumed,
+                spread);
+    EXPECT_LE(resumed, std::max(5 * spread, 1e-9)) << "largest position difference: resumed " << resumed
                                                      << " m, two uninterrupted runs " << spread << " m";
   }
   if (test::is_serial()) {
