@@ -6,6 +6,7 @@
 # bench/percolation/bed_resonance.py measures how the bed follows its floor.
 #
 #   bench/percolation/bed_resonance.sh OUTDIR [GAMMA] [JOBS]       (needs a built ./build/cli/sievelab)
+#   E_LIST="1e8" bench/percolation/bed_resonance.sh OUTDIR ...      other moduli (Pa)
 set -euo pipefail
 out=${1:?usage: bed_resonance.sh OUTDIR [GAMMA] [JOBS]}
 gamma=${2:-0.3}
@@ -13,7 +14,7 @@ jobs=${3:-2}
 bin=${SIEVELAB:-./build/cli/sievelab}
 mkdir -p "$out"
 cases=()
-for E in 1e7 1e9; do
+for E in ${E_LIST:-1e7 1e9}; do
   for f in 2 5 10 15 20 25 30 35; do cases+=("$E $f"); done
 done
 run_case() {
