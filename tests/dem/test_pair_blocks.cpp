@@ -25,9 +25,6 @@ namespace {
 // planning functions themselves are host code and are tested on every backend.)
 constexpr bool kHostBackend = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 constexpr const char* kHostOnly = "GPU backends sum pair forces with atomics: no blocks are planned";
-}  // namespace
-
-namespace {
 
 // 3000 random spheres of radii 0.25-1 mm (1:4) in a box periodic in x and y, overlapping where they fall.
 SystemSpec random_bed() {

@@ -81,8 +81,7 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
       }
     std::printf("[ restart ] largest position difference: resumed %.3g m, two uninterrupted runs %.3g m\n", resumed,
                 spread);
-    EXPECT_LE(resumed, std::max(5 * spread, 1e-9)) << "largest position difference: resumed " << resumed
-                                                     << " m, two uninterrupted runs " << spread << " m";
+    EXPECT_LE(resumed, std::max(5 * spread, 1e-9)) << "the resumed run differs by more than round-off";
   }
   if (test::is_serial()) {
     EXPECT_EQ(test::read_text(a.out_dir + "/observers.csv"), test::read_text(b.out_dir + "/observers.csv"));
