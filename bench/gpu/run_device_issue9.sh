@@ -7,6 +7,7 @@
 #   bench/gpu/run_device_issue9.sh profile "1 8 64" [duration]  time by phase of short batched percolation runs
 #   bench/gpu/run_device_issue9.sh ncu [N]  Nsight Compute's speed-of-light and memory sections of the force
 #                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
+#   bench/gpu/run_device_issue9.sh ncu-batch [M]   the same for a batch of M percolation scenes (64)
 #   bench/gpu/run_device_issue9.sh sweep SWEEP.toml [batch] [limit]   a chunk of a dataset sweep (issue 8),
 #                                           batched; its folder (snapshots and checkpoints left out) comes back
 #                                           as a tarball. To go on on a new machine, unpack it under runs/, delete
@@ -62,6 +63,19 @@ case "${1:?tests|settle|batch}" in
       --launch-skip 30 --launch-count 3 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
       --section LaunchStats build-cuda/bench/bench_settle "${2:-1000000}" 40 dense > "$OUT/ncu.txt" 2>&1
     echo "ncu rc $?" >> "$OUT/rc.txt" ;;
+  ncu-batch)
+    # the same sections for the kernels of a batch of M thesis-size percolation scenes (default 64) in the
+    # pour, where the batch runs at ~60 % of the dense settle's rate per particle (docs/batching.md)
+    NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
+    if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu_batch.txt"; exit 0; fi
+    M=${2:-64}
+    seq 1 "$M" | sed 's/^/scene.seed=/' > "$OUT/cases_ncu_$M.txt"
+    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel' \
+      --launch-skip 3000 --launch-count 6 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
+      --section LaunchStats build-cuda/cli/sievelab batch scenarios/percolation/vibrated_base.toml \
+      --cases "$OUT/cases_ncu_$M.txt" --out "$PWD/ncu-batch-out" --set scene.duration=0.05 --set insert.fines.time=0.04 --set output.snapshots=false \
+      > "$OUT/ncu_batch.txt" 2>&1
+    echo "ncu-batch rc $?" >> "$OUT/rc.txt" ;;
   sweep)
     sweep=${2:?sweep file}
     dir=$PWD/runs/$(basename "$sweep" .toml)
