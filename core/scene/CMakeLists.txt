@@ -5,6 +5,7 @@ add_library(sievelab_scene STATIC
   scene_spec.cpp
   scene_file.cpp
   toml_fields.cpp
+  toml_includes.cpp
   screen_parts.cpp
   insertion.cpp
 )

@@ -15,6 +15,7 @@
 
 #include "core/errors.hpp"
 #include "core/scene/toml_fields.hpp"
+#include "core/scene/toml_includes.hpp"
 #include "core/sweep/hash.hpp"
 
 namespace sievelab::sweep {
@@ -173,7 +174,10 @@ void read_header(const Table& root, const std::string& name, const std::string& 
   const Field base = required(t, "base");
   const std::string given = to_string(base);
   if (given.empty()) fail(base.at, "must not be empty");
-  const fs::path resolved = fs::absolute(fs::path(base_dir) / given).lexically_normal();
+  // relative to the file that gives it: this one, or an included sweep file in another folder
+  const auto& from = base.node->source().path;
+  const fs::path dir = from && *from != name ? fs::path(*from).parent_path() : fs::path(base_dir);
+  const fs::path resolved = fs::absolute(dir / given).lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec)) fail(base.at, "no scene file at " + resolved.string());
   s.base = resolved.string();
@@ -303,15 +307,19 @@ void read_derived(const Table& t, SweepSpec& s, KeyOwners& owners) {
 }  // namespace
 
 SweepSpec parse_sweep(const std::string& text, const std::string& name, const std::string& base_dir) {
-  toml::table doc;
-  try {
-    doc = toml::parse(std::string_view(text), std::string_view(name));
-  } catch (const toml::parse_error& e) {
-    fail(SourceRef{name, static_cast<int>(e.source().begin.line), ""}, "TOML syntax error: " + std::string(e.description()));
-  }
+  const bool includes = scene_detail::parse_toml(text, name).contains("include");
+  toml::table doc = scene_detail::resolve_includes(text, name, base_dir);
   SweepSpec s;
   s.file = name;
-  s.content_hash = hex_hash(text);
+  // what a resumed sweep must find unchanged: the file, and with includes what they bring in (a file
+  // without includes keeps the hash of its text, so that existing sweep folders resume)
+  if (includes) {
+    std::ostringstream merged;
+    merged << doc;
+    s.content_hash = hex_hash(text + "\n" + merged.str());
+  } else {
+    s.content_hash = hex_hash(text);
+  }
   const Table root{doc, SourceRef{name, 0, ""}};
   check_keys(root, {"sweep", "fixed", "grid", "case", "lhs", "derived"});
   read_header(root, name, base_dir, s);

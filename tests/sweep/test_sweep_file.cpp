@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "core/errors.hpp"
 #include "core/sweep/cases.hpp"
+#include "core/sweep/hash.hpp"
 #include "core/sweep/sweep_file.hpp"
 #include "sweep_test_util.hpp"
 
@@ -241,9 +243,54 @@ TEST(SweepFile, ValuesRoundTripThroughTomlText) {
   EXPECT_EQ(toml_string("a \"b\"\\c\n"), "\"a \\\"b\\\"\\\\c\\n\"");
 }
 
+TEST(SweepFile, AnIncludedSweepFileGivesTheDesignAndTheIncludingFileChangesIt) {
+  // designs/base.toml (its scene given relative to its own folder) and variant.toml, which includes it,
+  // renames the sweep and adds a [fixed] key: the design is the base's, every case gets the new key
+  namespace fs = std::filesystem;
+  const fs::path dir = test::scratch_dir("include");
+  fs::create_directories(dir / "designs");
+  fs::create_directories(dir / "scenes");
+  fs::copy_file(test::tiny_scene(), dir / "scenes" / "tiny_bed.toml");
+  const std::string base_text =
+      "[sweep]\nname = \"base\"\nbase = \"../scenes/tiny_bed.toml\"\n"
+      "[fixed]\n\"scene.duration\" = 0.4\n"
+      "[grid]\n\"walls.floor.vibration.frequency\" = [5.0, 10.0, 15.0]\n";
+  test::write_text((dir / "designs" / "base.toml").string(), base_text);
+  test::write_text((dir / "variant.toml").string(),
+                   "include = \"designs/base.toml\"\n[sweep]\nname = \"variant\"\n"
+                   "[fixed]\n\"materials.glass.youngs_modulus\" = 1e9\n");
+  const SweepSpec base = load_sweep((dir / "designs" / "base.toml").string());
+  const SweepSpec variant = load_sweep((dir / "variant.toml").string());
+  EXPECT_EQ(variant.name, "variant");
+  EXPECT_EQ(fs::path(variant.base), fs::absolute(dir / "scenes" / "tiny_bed.toml").lexically_normal());
+  const std::vector<Case> a = cases_with_scenes(base), b = cases_with_scenes(variant);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  ASSERT_EQ(variant.fixed.size(), 2u);  // the base's key kept, the variant's added
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    EXPECT_EQ(b[i].params.size(), a[i].params.size());
+    const std::string key = "materials.glass.youngs_modulus=";
+    const auto e = std::find_if(b[i].set.begin(), b[i].set.end(), [&](const std::string& x) { return x.rfind(key, 0) == 0; });
+    ASSERT_NE(e, b[i].set.end());
+    EXPECT_EQ(std::stod(e->substr(key.size())), 1e9);
+    EXPECT_NE(std::find(b[i].set.begin(), b[i].set.end(), "scene.duration=0.4"), b[i].set.end());
+  }
+  // a file without includes keeps the hash of its text (sweep folders made before includes resume); one
+  // with includes changes its hash when an included file changes
+  EXPECT_EQ(base.content_hash, hex_hash(base_text));
+  test::write_text((dir / "designs" / "base.toml").string(), base_text + "\"scene.seed\" = [1, 2]\n");
+  EXPECT_NE(load_sweep((dir / "variant.toml").string()).content_hash, variant.content_hash);
+  // an include cycle is an error naming the file and the line of the include
+  test::write_text((dir / "designs" / "base.toml").string(), "include = \"../variant.toml\"\n" + base_text);
+  const std::string cycle = test::error_message_of([&] { load_sweep((dir / "variant.toml").string()); });
+  EXPECT_NE(cycle.find("include cycle"), std::string::npos) << cycle;
+  EXPECT_NE(cycle.find("base.toml:1: include"), std::string::npos) << cycle;
+}
+
 TEST(SweepFile, TheThesisSweepFilesLoadEveryCase) {
   // scenarios/sweeps/: every case's scene loads (as --dry-run checks), in the numbers their comments give
   const std::vector<std::pair<std::string, std::size_t>> files = {{"percolation_table3_2.toml", 294},
+                                                                  {"percolation_table3_2_e1e9.toml", 294},
                                                                   {"percolation_spontaneous.toml", 12},
                                                                   {"single_deck_table4_3.toml", 588},
                                                                   {"choking_table6_2.toml", 330},
