@@ -19,6 +19,8 @@ mkdir -p "$OUT"
 [ -e /work/main ] || { mkdir -p /work && ln -s "$PWD" /work/main; }  # generated test sources hold absolute paths
 export LD_LIBRARY_PATH=$PWD/build-cuda/libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$OUT/gpu.txt" 2>&1
+# Nsight Compute on the GPU machine (the ncu modes): on PATH or in CUDA's usual folders
+find_ncu() { command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1; }
 case "${1:?tests|settle|batch}" in
   tests)
     # every test executable of the CUDA build, one after another. Side by side they are slower, not faster:
@@ -55,7 +57,7 @@ case "${1:?tests|settle|batch}" in
       grep -h '"neighbor_rebuilds"\|"particle_steps_per_s"' "$PWD/profile-out/M$M/case_0000/summary.json" >> "$OUT/profile_M$M.txt"
     done ;;
   ncu)
-    NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
+    NCU=$(find_ncu)
     if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu.txt"; exit 0; fi
     # the kernels by their functor types (Kokkos labels are not visible to ncu without a tools library);
     # skip the first steps' launches (allocation, the first rebuild)
@@ -66,7 +68,7 @@ case "${1:?tests|settle|batch}" in
   ncu-batch)
     # the same sections for the kernels of a batch of M thesis-size percolation scenes (default 64) in the
     # pour, where the batch runs at ~60 % of the dense settle's rate per particle (docs/batching.md)
-    NCU=$(command -v ncu || ls /usr/local/cuda/bin/ncu /usr/local/cuda/nsight-compute*/ncu /opt/nvidia/nsight-compute/*/ncu 2>/dev/null | head -1)
+    NCU=$(find_ncu)
     if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu_batch.txt"; exit 0; fi
     M=${2:-64}
     seq 1 "$M" | sed 's/^/scene.seed=/' > "$OUT/cases_ncu_$M.txt"

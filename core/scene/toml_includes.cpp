@@ -14,20 +14,22 @@ namespace sievelab::scene_detail {
 
 namespace fs = std::filesystem;
 
-toml::table parse_toml(const std::string& text, const std::string& name) {
-  try {
-    return toml::parse(std::string_view(text), std::string_view(name));
-  } catch (const toml::parse_error& e) {
-    fail(SourceRef{name, static_cast<int>(e.source().begin.line), ""}, "TOML syntax error: " + std::string(e.description()));
-  }
-}
-
 std::optional<std::string> read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || fs::is_directory(path)) return std::nullopt;
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+namespace {
+
+toml::table parse_toml(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(std::string_view(text), std::string_view(name));
+  } catch (const toml::parse_error& e) {
+    fail(SourceRef{name, static_cast<int>(e.source().begin.line), ""}, "TOML syntax error: " + std::string(e.description()));
+  }
 }
 
 // Tables merge key by key; any other value of `src` replaces the one in `dst`. Nodes are moved so that
@@ -41,8 +43,6 @@ void merge_into(toml::table& dst, toml::table&& src) {
       dst.insert_or_assign(k, std::move(v));
   }
 }
-
-namespace {
 
 struct Loading {  // a file being loaded: its name in messages, and what identifies it for cycle detection
   std::string name;
@@ -64,40 +64,47 @@ std::vector<Field> include_list(const toml::table& t, const std::string& name) {
   return out;
 }
 
-toml::table resolve(const std::string& text, const std::string& name, const fs::path& dir, std::vector<Loading>& chain);
+struct Reading {  // the files being loaded (for cycles), and where the included texts go (may be null)
+  std::vector<Loading> chain;
+  std::vector<std::string>* included;
+};
 
-toml::table load_include(const Field& include, const fs::path& dir, std::vector<Loading>& chain) {
+toml::table resolve(const std::string& text, const std::string& name, const fs::path& dir, Reading& r);
+
+toml::table load_include(const Field& include, const fs::path& dir, Reading& r) {
   const std::string relative = to_string(include);
   const fs::path path = (dir / relative).lexically_normal();
   const fs::path id = identity(path);
-  const auto cycle = std::find_if(chain.begin(), chain.end(), [&](const Loading& l) { return l.id == id; });
-  if (cycle != chain.end()) {
+  const auto cycle = std::find_if(r.chain.begin(), r.chain.end(), [&](const Loading& l) { return l.id == id; });
+  if (cycle != r.chain.end()) {
     std::string names;
-    for (auto it = cycle; it != chain.end(); ++it) names += it->name + " -> ";
+    for (auto it = cycle; it != r.chain.end(); ++it) names += it->name + " -> ";
     fail(include.at, "include cycle: " + names + path.string());
   }
   const std::optional<std::string> text = read_file(path);
   if (!text) fail(include.at, "cannot open included file \"" + relative + "\" (looked for " + path.string() + ")");
-  return resolve(*text, path.string(), path.parent_path(), chain);
+  if (r.included) r.included->push_back(*text);
+  return resolve(*text, path.string(), path.parent_path(), r);
 }
 
 // The file's included files merged in order, then its own content merged over them.
-toml::table resolve(const std::string& text, const std::string& name, const fs::path& dir, std::vector<Loading>& chain) {
-  chain.push_back({name, identity(dir / fs::path(name).filename())});
+toml::table resolve(const std::string& text, const std::string& name, const fs::path& dir, Reading& r) {
+  r.chain.push_back({name, identity(dir / fs::path(name).filename())});
   toml::table own = parse_toml(text, name);
   toml::table merged;
-  for (const Field& include : include_list(own, name)) merge_into(merged, load_include(include, dir, chain));
+  for (const Field& include : include_list(own, name)) merge_into(merged, load_include(include, dir, r));
   own.erase("include");
   merge_into(merged, std::move(own));
-  chain.pop_back();
+  r.chain.pop_back();
   return merged;
 }
 
 }  // namespace
 
-toml::table resolve_includes(const std::string& text, const std::string& name, const fs::path& dir) {
-  std::vector<Loading> chain;
-  return resolve(text, name, dir, chain);
+toml::table resolve_includes(const std::string& text, const std::string& name, const fs::path& dir,
+                             std::vector<std::string>* included) {
+  Reading r{{}, included};
+  return resolve(text, name, dir, r);
 }
 
 }  // namespace sievelab::scene_detail

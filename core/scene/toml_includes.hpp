@@ -9,19 +9,17 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sievelab::scene_detail {
-
-// `text` parsed, named `name` in messages (a syntax error names its line).
-toml::table parse_toml(const std::string& text, const std::string& name);
 
 // The file's content, or nothing where it cannot be read.
 std::optional<std::string> read_file(const std::filesystem::path& path);
 
-// `src` merged into `dst`: tables key by key, any other value of `src` replaces the one in `dst`.
-void merge_into(toml::table& dst, toml::table&& src);
-
-// `text` (the file `name`, in folder `dir`) with its includes resolved and merged.
-toml::table resolve_includes(const std::string& text, const std::string& name, const std::filesystem::path& dir);
+// `text` (the file `name`, in folder `dir`) with its includes resolved and merged. With `included`, the
+// text of every included file is appended to it, in the order they were read (what a content hash of the
+// whole must cover).
+toml::table resolve_includes(const std::string& text, const std::string& name, const std::filesystem::path& dir,
+                             std::vector<std::string>* included = nullptr);
 
 }  // namespace sievelab::scene_detail

@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -307,19 +306,15 @@ void read_derived(const Table& t, SweepSpec& s, KeyOwners& owners) {
 }  // namespace
 
 SweepSpec parse_sweep(const std::string& text, const std::string& name, const std::string& base_dir) {
-  const bool includes = scene_detail::parse_toml(text, name).contains("include");
-  toml::table doc = scene_detail::resolve_includes(text, name, base_dir);
+  std::vector<std::string> included;
+  toml::table doc = scene_detail::resolve_includes(text, name, base_dir, &included);
   SweepSpec s;
   s.file = name;
-  // what a resumed sweep must find unchanged: the file, and with includes what they bring in (a file
-  // without includes keeps the hash of its text, so that existing sweep folders resume)
-  if (includes) {
-    std::ostringstream merged;
-    merged << doc;
-    s.content_hash = hex_hash(text + "\n" + merged.str());
-  } else {
-    s.content_hash = hex_hash(text);
-  }
+  // what a resumed sweep must find unchanged: the file and the files it includes (a file without includes
+  // keeps the hash of its text, so that existing sweep folders resume)
+  std::string hashed = text;
+  for (const std::string& t : included) hashed += "\n" + t;
+  s.content_hash = hex_hash(hashed);
   const Table root{doc, SourceRef{name, 0, ""}};
   check_keys(root, {"sweep", "fixed", "grid", "case", "lhs", "derived"});
   read_header(root, name, base_dir, s);
@@ -339,12 +334,9 @@ SweepSpec parse_sweep(const std::string& text, const std::string& name, const st
 }
 
 SweepSpec load_sweep(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || fs::is_directory(path, ec)) throw InputError(path + ": cannot open the sweep file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), path, fs::path(path).parent_path().string());
+  const std::optional<std::string> text = scene_detail::read_file(path);
+  if (!text) throw InputError(path + ": cannot open the sweep file");
+  return parse_sweep(*text, path, fs::path(path).parent_path().string());
 }
 
 }  // namespace sievelab::sweep
