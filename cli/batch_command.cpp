@@ -4,9 +4,10 @@
 // (dotted.key=value, as --set); blank lines and
 // lines starting with # are skipped. Case k (counting the cases from 0) runs into DIR/case_<k>, an
 // ordinary run directory, or into the directory a token out=PATH on its line names (a sweep places its
-// cases so). A batch stopped by Ctrl-C keeps no checkpoint; run it again. A case that fails (its overlap
-// limit, a blow-up) is taken out and its error written to its error.json; the others run on, and the
-// command exits with 1.
+// cases so). A batch stopped by Ctrl-C keeps a checkpoint (in its first case's directory); --resume
+// continues it. A case that fails (its overlap limit, a blow-up, or before the start: particles that
+// cannot fit their insertion region) is taken out and its error written to its error.json; the others run
+// on, and the command exits with 1.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 

@@ -1,5 +1,6 @@
 #include "core/run/scene_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -174,6 +175,7 @@ struct SceneDriver {
   SceneTags tags;
   HostSnapshot view;
   std::string failed;  // why the world took this scene out (RetiredScene); empty while it runs
+  bool failed_at_start = false;  // taken out before the start (take_out): no particles, no snapshots
 
   SceneDriver(const SceneSpec& s, const RunOptions& o, int k, const BatchWorld& w, long tick, double dt)
       : scene(s), opt(o), paths{o.out_dir}, index(k), built(w.built[k]), material_offset(w.material_offset[k]),
@@ -187,10 +189,12 @@ struct SceneDriver {
   }
 
   // Later insertions are tried once now, into an empty domain, so that particles that cannot fit their
-  // region are reported before the run rather than when their time comes.
-  void check_insertions() const {
+  // region are reported before the run rather than when their time comes. A batched scene tries its first
+  // insertions too (`with_first`): one that cannot fit is taken out before the start (take_out), whereas
+  // in the world's first insertion it would stop the whole batch.
+  void check_insertions(bool with_first) const {
     for (std::size_t k = 0; k < scene.inserts.size(); ++k)
-      if (insert_step[k] > 0) insertion_particles(scene, static_cast<int>(k), HostSnapshot{});
+      if (with_first || insert_step[k] > 0) insertion_particles(scene, static_cast<int>(k), HostSnapshot{});
     for (const Feeder& f : feeders) f.check();
   }
 
@@ -234,7 +238,16 @@ struct SceneDriver {
              " (particle tags are the batch world's)";
     write_failure(nscenes);
   }
-  void write_failure(int nscenes) const { write_error(paths, "simulation", failed, scene, opt, nscenes); }
+  void write_failure(int nscenes) const {
+    write_error(paths, failed_at_start ? "input" : "simulation", failed, scene, opt, nscenes);
+  }
+  // Taken out of the batch before the start (its scene cannot be set up: check_insertions); it never has
+  // particles in the world.
+  void take_out(const std::string& why, int nscenes) {
+    failed_at_start = true;
+    failed = "taken out of its batch of " + std::to_string(nscenes) + " scenes before the start: " + why;
+    write_failure(nscenes);
+  }
 
   void on_sample(double t) {
     if (!failed.empty()) return;
@@ -258,7 +271,7 @@ struct SceneDriver {
   }
 
   void snapshot(const Simulation& sim) {
-    if (!scene.outputs.snapshots) return;
+    if (!scene.outputs.snapshots || failed_at_start) return;
     if (!st.frames.empty() && st.frames.back().time == sim.time()) return;
     st.frames.push_back(write_snapshot(paths, view, sim.box(), sim.steps(), sim.time(), scene.name));
     write_xdmf_series(paths.xdmf(), st.frames);
@@ -398,7 +411,10 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
       for (const Feeder& f : d.feeders) fs.push_back(f.state());
       w.put_string(pre + "feeders", fs.dump());
       if (!alone)
-        batch.push_back({{"out", absolute_normal_path(d.paths.dir)}, {"failed", d.failed}, {"tags", d.tags.globals()}});
+        batch.push_back({{"out", absolute_normal_path(d.paths.dir)},
+                         {"failed", d.failed},
+                         {"failed_at_start", d.failed_at_start},
+                         {"tags", d.tags.globals()}});
     }
     if (!alone) w.put_string("batch", batch.dump());
     // the list first: killed between the two writes, a list without a checkpoint is ignored (the case is
@@ -439,7 +455,10 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
         for (int t = 0; t < sim.next_tag(); ++t) d.tags.add(t);
       else
         for (const int t : batch[k]["tags"]) d.tags.add(t);
-      if (!alone) d.failed = batch[k]["failed"].get<std::string>();
+      if (!alone) {
+        d.failed = batch[k]["failed"].get<std::string>();
+        d.failed_at_start = batch[k].value("failed_at_start", false);
+      }
       if (!d.failed.empty()) d.write_failure(static_cast<int>(drivers.size()));  // run_batch cleared error.json
       if (d.perc) d.perc->restore(nlohmann::json::parse(r.string(pre + "percolation")));
       if (d.screen) d.screen->restore(nlohmann::json::parse(r.string(pre + "screen")));
@@ -451,7 +470,19 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
                 << sim.steps() << ")\n";
     refresh_views();
   } else {
-    for (const SceneDriver& d : drivers) d.check_insertions();
+    if (alone) {
+      one.check_insertions(false);  // the first insertion's own error stops the run
+    } else {
+      std::string first_error;
+      for (SceneDriver& d : drivers) try {
+          d.check_insertions(true);
+        } catch (const InputError& e) {
+          if (first_error.empty()) first_error = "scene " + std::to_string(d.index) + " of the batch: " + e.what();
+          d.take_out(e.what(), static_cast<int>(drivers.size()));
+        }
+      const bool any_left = std::any_of(drivers.begin(), drivers.end(), [](const SceneDriver& d) { return d.failed.empty(); });
+      if (!any_left) throw InputError(first_error);
+    }
     refresh_views();
     add_due();
     for (SceneDriver& d : drivers) d.snapshot(sim);

@@ -91,6 +91,44 @@ TEST(BatchRun, AFailedSceneIsReportedAndTheOthersFinish) {
   EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
 }
 
+// A scene of a batch that cannot be set up (its fines cannot fit their insertion region) is taken out
+// before the start with the reason, instead of stopping its batch in the world's first insertion (a sweep
+// batches cases on a GPU by default, so one bad case would fail all its batch-mates); the others run as
+// alone. A batch none of whose scenes can be set up fails with the first scene's error.
+TEST(BatchRun, ASceneThatCannotBeSetUpIsTakenOutBeforeTheStart) {
+  const SceneSpec a = test::small_percolation_scene();
+  const SceneSpec crowded = test::small_percolation_scene({"scene.seed=3", "classes.fines.count=5000"});
+  const RunOptions alone_opt = quiet("crowded-alone");
+  const RunOutcome alone = run_scene(a, alone_opt);
+  EXPECT_THROW(run_scene(crowded, quiet("crowded-only")), InputError);  // alone: the run fails
+
+  const std::vector<RunOptions> opts = {quiet("crowded-c"), quiet("crowded-a")};
+  const auto out = run_batch({&crowded, &a}, opts);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FALSE(out[0].completed);
+  EXPECT_NE(out[0].error.find("taken out of its batch of 2 scenes before the start"), std::string::npos) << out[0].error;
+  EXPECT_NE(out[0].error.find("found no free place"), std::string::npos) << out[0].error;
+  const std::string err = test::read_text(opts[0].out_dir + "/error.json");
+  EXPECT_NE(err.find("\"input\""), std::string::npos) << err;  // a scene's error, not the simulation's
+  EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/snapshots.xmf"));
+  ASSERT_TRUE(out[1].completed);
+  EXPECT_EQ(out[1].summary["n_inserted"], alone.summary["n_inserted"]);
+  EXPECT_EQ(out[1].summary["steps"], alone.summary["steps"]);
+  if (test::is_serial()) {  // equality of floating-point results
+    EXPECT_EQ(out[1].summary["kinetic_energy_J"], alone.summary["kinetic_energy_J"]);
+    EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
+  }
+  const SceneSpec crowded2 = test::small_percolation_scene({"scene.seed=4", "classes.fines.count=5000"});
+  try {
+    run_batch({&crowded, &crowded2}, {quiet("crowded-both-1"), quiet("crowded-both-2")});
+    ADD_FAILURE() << "a batch of two scenes that cannot be set up ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene 0 of the batch: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("found no free place"), std::string::npos) << e.what();
+  }
+}
+
 // A batch stopped (as by Ctrl-C) leaves one checkpoint, in its first scene's directory, with every scene in
 // it; resumed, each scene ends as in the uninterrupted batch: bit for bit on Serial, the same events
 // elsewhere. The batch holds a scene that failed before the stop: it stays failed and the others finish.

@@ -170,7 +170,9 @@ TEST(SweepRun, AFailedCaseIsRecordedAndDoesNotStopTheOthers) {
   write_text(file, sweep_text("[[case]]\nlabel = \"a\"\n"
                               "[[case]]\nlabel = \"too many fines\"\nclasses.fines.count = 5000\n"
                               "[[case]]\nlabel = \"c\"\nwalls.floor.vibration.frequency = 20.0\n"));
-  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--jobs", "1", "--quiet"}, dir + "/log1"), 3) << read_text(dir + "/log1");
+  // one process a case (--batch 1: a GPU build batches by default; the batched sweep is checked below)
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--jobs", "1", "--batch", "1", "--quiet"}, dir + "/log1"), 3)
+      << read_text(dir + "/log1");
   const Csv csv = read_csv(out + "/results.csv");
   ASSERT_EQ(csv.rows.size(), 3u);
   EXPECT_EQ(csv.rows[0].at("status"), "done");
@@ -191,12 +193,28 @@ TEST(SweepRun, AFailedCaseIsRecordedAndDoesNotStopTheOthers) {
   // a rerun leaves it alone; --retry-failed runs it again from an empty folder
   const std::string marker = out + "/cases/" + id + "/marker";
   write_text(marker, "x");
-  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet"}, dir + "/log2"), 3);
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--batch", "1", "--quiet"}, dir + "/log2"), 3);
   EXPECT_TRUE(fs::exists(marker));
-  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--quiet", "--retry-failed"}, dir + "/log3"), 3);
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", out, "--batch", "1", "--quiet", "--retry-failed"}, dir + "/log3"), 3);
   EXPECT_FALSE(fs::exists(marker));
   EXPECT_TRUE(fs::exists(out + "/cases/" + id + "/case_failed.json"));
   EXPECT_EQ(read_csv(out + "/results.csv").rows[1].at("status"), "failed");
+
+  // batched (a GPU build's default): the case that cannot be set up is taken out of its batch before the
+  // start, and its batch-mates run
+  const std::string outb = dir + "/out_batched";
+  EXPECT_EQ(run_sievelab({"sweep", file, "--out", outb, "--batch", "3", "--quiet"}, dir + "/log4"), 3) << read_text(dir + "/log4");
+  const Csv batched = read_csv(outb + "/results.csv");
+  ASSERT_EQ(batched.rows.size(), 3u);
+  EXPECT_EQ(batched.rows[0].at("status"), "done");
+  EXPECT_EQ(batched.rows[1].at("status"), "failed");
+  EXPECT_EQ(batched.rows[2].at("status"), "done");
+  EXPECT_NE(batched.rows[1].at("error").find("before the start"), std::string::npos) << batched.rows[1].at("error");
+  EXPECT_NE(batched.rows[1].at("error").find("found no free place"), std::string::npos) << batched.rows[1].at("error");
+  const nlohmann::json failed_b = read_json(outb + "/failed.json");
+  ASSERT_EQ(failed_b.size(), 1u);
+  EXPECT_NE(failed_b[0]["log_tail"].get<std::string>().find("sievelab batch: case 1 failed"), std::string::npos)
+      << failed_b[0]["log_tail"];  // the batch's log
 }
 
 TEST(SweepFile, BaseSceneIsRelativeToTheSweepFile) {
