@@ -9,7 +9,8 @@
 #                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
 #   bench/gpu/run_device_issue9.sh ncu-batch [M]   the same for a batch of M percolation scenes (64)
 #   bench/gpu/run_device_issue9.sh sweep SWEEP.toml [batch] [limit]   a chunk of a dataset sweep (issue 8),
-#                                           batched; its folder (snapshots and checkpoints left out) comes back
+#                                           batched (SIZE_SPREAD: --batch-size-spread, 1.3; SWEEP_SECONDS: 480),
+#                                           its folder (snapshots and checkpoints left out) comes back
 #                                           as a tarball. To go on on a new machine, unpack it under runs/, delete
 #                                           the batch_checkpoint.json of unfinished cases, and carry runs/NAME
 # Results go to $OUT (or ./device-out).
@@ -83,7 +84,7 @@ case "${1:?tests|settle|batch}" in
     dir=$PWD/runs/$(basename "$sweep" .toml)
     # stopped (Ctrl-C: the running batch checkpoints, the finished ones are kept) in time for the tarball
     timeout -s INT -k 30 "${SWEEP_SECONDS:-480}" build-cuda/cli/sievelab sweep "$sweep" --out "$dir" --batch "${3:-64}" \
-      --batch-size-spread 1.3 --limit "${4:-64}" > "$OUT/sweep_log.txt" 2>&1
+      --batch-size-spread "${SIZE_SPREAD:-1.3}" --limit "${4:-64}" > "$OUT/sweep_log.txt" 2>&1
     echo "sweep rc $?" >> "$OUT/rc.txt"
     # the tables only: snapshots (first and last frame of every case) and the checkpoint of a batch that was
     # stopped are too big to carry back (16 MiB a file); they stay on the machine, which resumes from them

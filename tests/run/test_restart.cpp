@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "tests/common/backend.hpp"
 #include "core/errors.hpp"
@@ -62,26 +63,34 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
   } else {
     // Threads and GPUs sum contact forces in a varying order, and the bed's dynamics amplify that
     // round-off (a fixed bound of 1e-8 m passed in one run on an H200 and failed in the next, at 1.65e-8 m).
-    // The yardstick is the spread the backend itself gives: a second uninterrupted run, whose difference
-    // from the first starts at the first step, as the resumed run's does. A resume that lost state moves
-    // the bed far more: a lost contact history, 25-90 times round-off in a vibrated bed
-    // (Checkpoint.LostHistoryIsFarAboveRoundOff). The factor 5 leaves room for the chaos to grow more in
-    // one run than in another (that test uses 3), and the floor of 1 nm covers two runs that happen to
-    // agree exactly.
-    RunOptions c = a;
-    c.out_dir = test::scratch_dir("whole-again");
-    ASSERT_TRUE(run_scene(scene, c).completed);
-    const ParticleFrame fc = read_h5md_frame(c.out_dir + last);
-    ASSERT_EQ(fa.id, fc.id);
-    double spread = 0, resumed = 0;
-    for (std::size_t i = 0; i < fa.size(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        spread = std::max(spread, std::abs(fa.position[i][k] - fc.position[i][k]));
-        resumed = std::max(resumed, std::abs(fa.position[i][k] - fb.position[i][k]));
-      }
-    std::printf("[ restart ] largest position difference: resumed %.3g m, two uninterrupted runs %.3g m\n", resumed,
-                spread);
-    EXPECT_LE(resumed, std::max(5 * spread, 1e-9)) << "the resumed run differs by more than round-off";
+    // The yardstick is the spread the backend itself gives: further uninterrupted runs, whose differences
+    // start at the first step, as the resumed run's does. A resume that lost state moves the bed far more:
+    // a lost contact history, 25-90 times round-off in a vibrated bed (Checkpoint.LostHistoryIsFarAboveRoundOff).
+    // The measure is the rms over all coordinates, and the spread the largest of the three pairs of three
+    // uninterrupted runs: with the largest coordinate and one pair, two runs that happened to stay close made
+    // the yardstick 10 times too small once in six H200 runs (resumed 5.78e-8 m against 5.38e-9 m), while
+    // the rms of one pair gave ratios of 0.85-1.04 in five runs there (2026-12-21). The factor 5 leaves room
+    // for the chaos to grow more in one run than in another; the floor of 1e-10 m covers runs that agree.
+    std::vector<ParticleFrame> whole_runs = {fa};
+    for (const char* name : {"whole-again", "whole-third"}) {
+      RunOptions c = a;
+      c.out_dir = test::scratch_dir(name);
+      ASSERT_TRUE(run_scene(scene, c).completed);
+      whole_runs.push_back(read_h5md_frame(c.out_dir + last));
+      ASSERT_EQ(fa.id, whole_runs.back().id);
+    }
+    auto rms = [](const ParticleFrame& p, const ParticleFrame& q) {
+      double ss = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (int k = 0; k < 3; ++k) ss += (p.position[i][k] - q.position[i][k]) * (p.position[i][k] - q.position[i][k]);
+      return std::sqrt(ss / (3.0 * static_cast<double>(p.size())));
+    };
+    const double spread = std::max({rms(whole_runs[0], whole_runs[1]), rms(whole_runs[0], whole_runs[2]),
+                                    rms(whole_runs[1], whole_runs[2])});
+    const double resumed = rms(fa, fb);
+    std::printf("[ restart ] rms position difference: resumed %.3g m, uninterrupted runs (largest of three pairs) %.3g m\n",
+                resumed, spread);
+    EXPECT_LE(resumed, std::max(5 * spread, 1e-10)) << "the resumed run differs by more than round-off";
   }
   if (test::is_serial()) {
     EXPECT_EQ(test::read_text(a.out_dir + "/observers.csv"), test::read_text(b.out_dir + "/observers.csv"));

@@ -9,6 +9,7 @@
 
 #include "core/superellipse/pack_scene.hpp"
 #include "core/superellipse/packing.hpp"
+#include "tests/common/backend.hpp"
 #include "tests/common/source_paths.hpp"
 
 namespace se = sievelab::superellipse;
@@ -98,18 +99,27 @@ TEST(SuperellipsePacking, GeneratedParticlesDoNotOverlap) {
 
 // Bit for bit, also with several threads: the cell sort keeps each cell's rows in index order on every host
 // backend (CellBins, kokkos_kernels/neighbor_list.hpp), so every sum runs in the same order in every run.
+// On a GPU the atomics' order varies, and the pour amplifies that round-off into another arrangement of the
+// same bed (on an H200, 2026-12-21: particles moved by up to 5e-4 D, packing fraction 0.8251 against 0.8257,
+// coordination 4.00 against 3.86, i.e. 2.5 of ~70 contacts): there the bulk numbers must agree within what
+// one particle (1/36 of the area, 0.023 in packing fraction) and a few contacts change.
 TEST(SuperellipsePacking, SmallPackingReproduciblePerSeed) {
   const se::PackResult a = se::run_packing(small_spec(3), table_dir(), nullptr);
   const se::PackResult b = se::run_packing(small_spec(3), table_dir(), nullptr);
   const se::PackResult c = se::run_packing(small_spec(4), table_dir(), nullptr);
   ASSERT_EQ(a.particles.size(), b.particles.size());
-  for (std::size_t i = 0; i < a.particles.size(); ++i) {
-    EXPECT_EQ(a.particles[i].x, b.particles[i].x);
-    EXPECT_EQ(a.particles[i].y, b.particles[i].y);
-    EXPECT_EQ(a.particles[i].theta, b.particles[i].theta);
+  if (sievelab::test::is_host_backend()) {
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {
+      EXPECT_EQ(a.particles[i].x, b.particles[i].x);
+      EXPECT_EQ(a.particles[i].y, b.particles[i].y);
+      EXPECT_EQ(a.particles[i].theta, b.particles[i].theta);
+    }
+    EXPECT_EQ(a.summary["packing_fraction"], b.summary["packing_fraction"]);
+    EXPECT_EQ(a.summary["coordination_number"], b.summary["coordination_number"]);
+  } else {
+    EXPECT_NEAR(a.summary["packing_fraction"].get<double>(), b.summary["packing_fraction"].get<double>(), 0.023);
+    EXPECT_NEAR(a.summary["coordination_number"].get<double>(), b.summary["coordination_number"].get<double>(), 0.5);
   }
-  EXPECT_EQ(a.summary["packing_fraction"], b.summary["packing_fraction"]);
-  EXPECT_EQ(a.summary["coordination_number"], b.summary["coordination_number"]);
   EXPECT_NE(a.particles[0].x, c.particles[0].x);
   // A settled bed: dense, connected, about the target height, no failed contacts, table used.
   const double phi = a.summary["packing_fraction"].get<double>();
