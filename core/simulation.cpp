@@ -37,10 +37,18 @@ void with_tag_2(bool a, bool b, const Run& run) {
 // On CUDA, min_blocks > 0 launches with Kokkos::LaunchBounds<256, min_blocks> (SimOptions::pair_min_blocks:
 // ncu finds the FP64 pair kernel register-bound at one 256-thread block per SM, docs/precision.md).
 template <class Kernel, template <bool, bool> class Tag>
+// as_for_above ≥ 0: a parallel_for that puts into `out` only a value above it (MaxAboveAsFor;
+// SimOptions::reductions_as_for), `out` zeroed before.
 void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, const DeviceScalar& out,
-                  int min_blocks = 0) {
+                  int min_blocks = 0, double as_for_above = -1) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
+    auto reduce_max_to_device = [&](const char* label, const auto& policy, const Kernel& kernel, const DeviceScalar& result) {
+      if (as_for_above >= 0)
+        Kokkos::parallel_for(label, policy, MaxAboveAsFor<Kernel>{kernel, result.data(), as_for_above});
+      else
+        sievelab::reduce_max_to_device(label, policy, kernel, result);
+    };
     // Host threads: a static schedule. Contributions to partners go into per-thread copies of the force
     // arrays (the duplicated ScatterView), so a row's contributions must land in the same thread's copy in
     // every run for the copies to sum to the same bits: a dynamic schedule hands the rows to whichever
@@ -66,10 +74,14 @@ void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, con
 }
 
 template <class Kernel>
-void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const DeviceScalar& out) {
+void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const DeviceScalar& out, double as_for_above) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    reduce_max_to_device("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k, out);
+    const Kokkos::RangePolicy<ExecSpace, T> policy(0, np);
+    if (as_for_above >= 0)
+      Kokkos::parallel_for("sievelab::wall_forces", policy, MaxAboveAsFor<Kernel>{k, out.data(), as_for_above});
+    else
+      reduce_max_to_device("sievelab::wall_forces", policy, k, out);
   };
   if (m) {
     if (f && r) run(TagWall<true, true, true>{});
@@ -82,6 +94,17 @@ void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const Dev
     else if (r) run(TagWall<false, true, false>{});
     else run(TagWall<false, false, false>{});
   }
+}
+
+// Zeroes the step's flags on the device (a free function: CUDA lambdas cannot live in private member
+// functions).
+void zero_step_flags(const View<StepFlags>& flags) {
+  Kokkos::parallel_for(
+      "sievelab::zero_step_flags", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(int) {
+        flags().mon = StepMonitor();
+        flags().ratio[0] = 0;
+        flags().ratio[1] = 0;
+      });
 }
 
 // rows(i) = i for i in [0, n) (a free function: CUDA lambdas cannot live in private member functions).
@@ -611,7 +634,18 @@ bool Simulation::use_pair_blocks() {
   return pair_blocks_.blocks > 0;
 }
 
+bool Simulation::reductions_as_for() const {
+  return opt_.reductions_as_for < 0 ? !kHostBackend : opt_.reductions_as_for != 0;
+}
+
+void Simulation::zero_flags() { zero_step_flags(flags_); }
+
 void Simulation::compute_forces(double history_dt) {
+  // As parallel_for, the kernels below and the next kick-drift leave in flags_ only values past their
+  // thresholds: the flags start from zero. (The host read the last ones in this step's kick-drift.)
+  const bool as_for = reductions_as_for();
+  if (as_for) zero_flags();
+  const double as_for_above = as_for ? opt_.max_overlap_ratio : -1;
   // Force and torque arrays are zero here: the kick-drift kernel cleared them after using them (and the
   // constructor allocates them zeroed). Per-thread copies of a duplicated ScatterView are cleared here.
   const bool blocks = use_pair_blocks();
@@ -662,10 +696,11 @@ void Simulation::compute_forces(double history_dt) {
         pair_forces_chunked<double>("sievelab::pair_forces_chunked", pk, np_, friction_, rolling_, flag_scalar(0));
     } else if (opt_.precision == Precision::Mixed)
       reduce_max_2<PairForceKernelT<float>, TagPair>("sievelab::pair_forces_mixed", PairForceKernelT<float>{pk},
-                                                     np_, friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks);
+                                                     np_, friction_, rolling_, flag_scalar(0), opt_.pair_min_blocks,
+                                                     as_for_above);
     else
       reduce_max_2<PairForceKernel, TagPair>("sievelab::pair_forces", PairForceKernel{pk}, np_, friction_, rolling_,
-                                             flag_scalar(0), opt_.pair_min_blocks);
+                                             flag_scalar(0), opt_.pair_min_blocks, as_for_above);
     Kokkos::Experimental::contribute(s_.force, force_scatter_);
     Kokkos::Experimental::contribute(s_.torque, torque_scatter_);
   }
@@ -694,7 +729,7 @@ void Simulation::compute_forces(double history_dt) {
     wk.scene_ratio = scene_ratio_;
     wk.limit = opt_.max_overlap_ratio;
     if (moving_) compute_wall_motion(walls_, motion_, nwalls_, time_);
-    reduce_max_walls(wk, nwall_rows_, friction_, rolling_, moving_, flag_scalar(1));
+    reduce_max_walls(wk, nwall_rows_, friction_, rolling_, moving_, flag_scalar(1), as_for_above);
     profile_.mark(StepProfile::WallForces);
   }
   forces_step_ = steps_;
@@ -847,6 +882,10 @@ std::vector<RetiredScene> Simulation::nonfinite_failures() const {
     out.push_back({s, steps_ + 1, (steps_ + 1) * dt_, msg.str()});
   }
   return out;  // empty when the non-finite rows were a scene retired in this step already
+}
+
+void Simulation::retire_scene(int scene, const std::string& reason) {
+  fail_scenes({RetiredScene{scene, steps_, time_, reason}});
 }
 
 void Simulation::fail_scenes(std::vector<RetiredScene> failures) {

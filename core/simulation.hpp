@@ -46,6 +46,11 @@ struct SimOptions {
   // once, or in a world of one scene, the failure throws SimulationError as before.
   bool retire_failed_scenes = false;
   Precision precision = Precision::Double;
+  // The per-step kernels whose result the host reads only against a threshold (pair and wall forces against
+  // the overlap limit, the kick-drift against half the skin) run as parallel_for with rare atomics instead
+  // of parallel_reduce (kokkos_kernels/reduce_to_device.hpp, MaxAboveAsFor: Kokkos 3.4's CUDA reductions
+  // launch at most 256 blocks). −1: on GPUs; 1: everywhere (tests); 0: never. The same forces and steps.
+  int reductions_as_for = -1;
   // CUDA only: launch the pair kernel with Kokkos::LaunchBounds<256, pair_min_blocks> (0: none; 2 or 4),
   // capping its registers so that more blocks fit on an SM (a tuning knob for bench_settle; ignored elsewhere)
   int pair_min_blocks = 0;
@@ -222,6 +227,10 @@ class Simulation {
   void contact_counts(std::vector<int>& particle_contacts, std::vector<int>& wall_contacts) const;
   // Set the velocity of one particle (by tag) — for tests that launch particles.
   void set_velocity(int tag, std::array<double, 3> v);
+  // Takes scene `scene` out of a batched world now (SimOptions::retire_failed_scenes), as a scene that blew
+  // up is: its particles go and the reason is kept in retired_scenes(). Throws SimulationError with the
+  // reason where it cannot (no retiring, or no other scene would run on).
+  void retire_scene(int scene, const std::string& reason);
 
  private:
   void upload(const SystemSpec& spec);
@@ -244,6 +253,8 @@ class Simulation {
   std::vector<RetiredScene> overlap_failures(long step) const;
   std::vector<RetiredScene> nonfinite_failures() const;
   void fail_scenes(std::vector<RetiredScene> failures);  // retires them, or throws the first
+  bool reductions_as_for() const;  // SimOptions::reductions_as_for on this backend
+  void zero_flags();  // flags_ = 0 on the device (before the force kernels, when reductions_as_for())
   void check_ratios();  // the overlap limit, against the ratios in flags_host_
   void check_forces();  // reads the ratios back and checks them, if the last forces are unchecked
   DeviceScalar flag_scalar(int k) const;  // flags_.ratio[k] as a device scalar (a reduction's result)

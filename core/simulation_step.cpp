@@ -19,6 +19,7 @@ void Simulation::step(long n) {
   const double half_skin2 = 0.25 * skin_ * skin_;
   ip.join_skin2 = rebuild_join_ * rebuild_join_ * half_skin2;
   profile_.mark(StepProfile::Host);  // what the caller did since the last step
+  const bool as_for = reductions_as_for();  // (the monitor was zeroed by the last compute_forces)
   for (long k = 0; k < n; ++k) {
     // a step's closing half kick is the next kick-drift's first part; the last one, below, leaves the
     // velocities synchronous with the positions when step() returns
@@ -37,7 +38,11 @@ void Simulation::step(long n) {
           return;
         }
       }
-      reduce_to_device("sievelab::kick_drift", Kokkos::RangePolicy<ExecSpace, decltype(tag)>(0, np_), kd, mon_dev);
+      const Kokkos::RangePolicy<ExecSpace, decltype(tag)> policy(0, np_);
+      if (as_for)
+        Kokkos::parallel_for("sievelab::kick_drift", policy, KickDriftAsFor{kd, mon_dev.data(), half_skin2});
+      else
+        reduce_to_device("sievelab::kick_drift", policy, kd, mon_dev);
     };
     if (ip.closing_kick) {
       if (ip.lock_rotation) run(TagKickDrift<true, true>{});

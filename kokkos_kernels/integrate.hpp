@@ -115,6 +115,23 @@ struct KickDriftKernel {
   }
 };
 
+// The kick-drift as a parallel_for (SimOptions::reductions_as_for; see MaxAboveAsFor in
+// reduce_to_device.hpp): a row adds to `out`, zeroed before, only a displacement past `rebuild_disp2` (half
+// the skin, squared: the host then rebuilds) and its non-finite count, with atomics. Those are the only
+// questions the host asks of the monitor.
+struct KickDriftAsFor {
+  KickDriftKernel k;
+  StepMonitor* out;
+  double rebuild_disp2;
+  template <class Tag>
+  KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int i) const {
+    StepMonitor m;
+    k(tag, i, m);
+    if (m.max_disp2 > rebuild_disp2) Kokkos::atomic_fetch_max(&out->max_disp2, m.max_disp2);
+    if (m.nonfinite > 0) Kokkos::atomic_add(&out->nonfinite, m.nonfinite);
+  }
+};
+
 struct KickKernel {
   VecView v, w, force, torque;
   ScalarView inv_mass, inv_inertia;

@@ -32,4 +32,26 @@ void reduce_to_device(const char* name, const Policy& policy, const Kernel& k, c
 #endif
 }
 
+// Kokkos 3.4's CUDA parallel_reduce over a RangePolicy launches at most as many blocks as a block has
+// threads (Kokkos_Cuda_Parallel.hpp: "grid.x <= block.y"), 256 × 256 threads, each looping over rows: a
+// quarter of an H100's resident threads, and the pair kernel reached 23 % occupancy under ncu
+// (bench/results/ncu_pair_kernel_fp64_minblocks4_h100.txt, grid 256, 0.48 waves per SM). Where the host
+// only asks whether a kernel's largest value passed a threshold (the overlap limit), the kernel can run as
+// a parallel_for over every row instead: a row's value goes into `out` with an atomic max only when it
+// passes the threshold (a step that does so is a failing one), and `out` is zeroed before the launch
+// (Simulation::compute_forces). The kernel and its forces are the same; only the monitor's value differs
+// below the threshold (0 instead of the largest ratio), which the host never reads.
+template <class Kernel>
+struct MaxAboveAsFor {
+  Kernel k;
+  double* out;
+  double threshold;
+  template <class Tag>
+  KOKKOS_INLINE_FUNCTION void operator()(Tag tag, const int i) const {
+    double m = 0;
+    k(tag, i, m);
+    if (m > threshold) Kokkos::atomic_fetch_max(out, m);
+  }
+};
+
 }  // namespace sievelab

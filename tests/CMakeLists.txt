@@ -15,6 +15,7 @@ add_executable(sievelab_dem_tests
   dem/test_pair_blocks.cpp
   dem/test_pair_kernels.cpp
   dem/test_kick_drift.cpp
+  dem/test_reductions_as_for.cpp
   dem/test_vibrating_wall.cpp
   dem/test_settled_bed.cpp
   dem/test_input_validation.cpp
@@ -43,6 +44,13 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
                      TEST_PREFIX regions.
                      TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairKernels.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
                      PROPERTIES LABELS "dem;regions" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=regions)
+# The physics and many-particle tests once more with the step's kernels launched as GPUs launch them
+# (SimOptions::reductions_as_for = 1: parallel_for with threshold atomics instead of parallel_reduce), on
+# whichever backend this is.
+gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_as_for
+                     TEST_PREFIX as_for.
+                     TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairKernels.*:BatchedScenes.*:InputValidation.*:HertzImpact.*:Restitution.*:Friction.*:Rolling.*:VibratingWall.*:WallRows.*"
+                     PROPERTIES LABELS "dem;as_for" ENVIRONMENT SIEVELAB_TEST_REDUCTIONS_AS_FOR=1)
 # The list, history and many-particle tests once more with the other layout of the neighbour list than the
 # backend's default (padded on the host, compressed on GPUs; SimOptions::compressed_list).
 if(SIEVELAB_GPU_BUILD)

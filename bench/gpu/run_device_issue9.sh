@@ -8,6 +8,8 @@
 #   bench/gpu/run_device_issue9.sh ncu [N]  Nsight Compute's speed-of-light and memory sections of the force
 #                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
 #   bench/gpu/run_device_issue9.sh ncu-batch [M]   the same for a batch of M percolation scenes (64)
+#   bench/gpu/run_device_issue9.sh asfor [M] [t1] [t2]        reductions as parallel_reduce against parallel_for
+#                                           (SimOptions::reductions_as_for) in one call: dense settle and a batch
 #   bench/gpu/run_device_issue9.sh sweep SWEEP.toml [batch] [limit]   a chunk of a dataset sweep (issue 8),
 #                                           batched (SIZE_SPREAD: --batch-size-spread, 1.3; SWEEP_SECONDS: 480),
 #                                           its folder (snapshots and checkpoints left out) comes back
@@ -40,6 +42,24 @@ case "${1:?tests|settle|batch}" in
     for spec in "10000 4000" "100000 2000" "1000000 600" "4000000 300" "8000000 200"; do
       set -- $spec
       build-cuda/bench/bench_settle "$1" "$2" dense >> "$OUT/settle_dense.jsonl" 2>> "$OUT/settle_err.txt"
+    done ;;
+  asfor)
+    # the step's monitors as parallel_reduce (asfor=0: at most 256 blocks in Kokkos 3.4's CUDA reductions)
+    # against parallel_for with threshold atomics (asfor=1, SimOptions::reductions_as_for, the GPU default
+    # since 2026-12-22), side by side in one call: the dense settle, then a batch of M thesis percolation beds
+    build-cuda/bench/bench_copy_bandwidth 4096 > "$OUT/copy_bandwidth.json" 2>> "$OUT/asfor_err.txt"
+    for spec in "100000 2000" "1000000 600" "4000000 300" "8000000 200"; do
+      set -- $spec
+      for mode in 0 1 0 1; do
+        build-cuda/bench/bench_settle "$1" "$2" dense "asfor=$mode" >> "$OUT/settle_asfor.jsonl" 2>> "$OUT/asfor_err.txt"
+      done
+    done
+    M=${2:-64}
+    for mode in false true; do
+      BATCH_ARGS="--set scene.reductions_as_for=$mode" bench/batch/bench_percolation_batch.sh build-cuda/cli/sievelab \
+        "$M" "${3:-0.7}" "${4:-0.9}" "$PWD/batch-asfor-$mode" 2>> "$OUT/asfor_err.txt"
+      cp "$PWD/batch-asfor-$mode/times.txt" "$OUT/batch_times_asfor_$mode.txt"
+      tar czf "$OUT/batch_asfor_$mode.tgz" "batch-asfor-$mode"
     done ;;
   batch)
     for M in ${2:-1 8 64}; do  # one archive per batch size, so that a call cut short keeps what it finished

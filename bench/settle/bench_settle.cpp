@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard guard(argc, argv);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [chunks=0|1] [regions=-1|0|N] [profile]\n"
+    std::fprintf(stderr, "usage: bench_settle N STEPS [dense] [mixed] [minblocks=2|4] [pairblocks=-1|0|1] [blocksplit=K] [walls=all] [list=padded|compressed] [chunks=0|1] [regions=-1|0|N] [asfor=0|1] [profile]\n"
                          "  dense: the spheres start touching on a simple-cubic lattice in a cube-shaped block (spacing\n"
                          "  = diameter, no jitter), so every step has ~3 contacts per sphere in a dense bed from the first\n"
                          "  step (the 'touching spheres' benchmark of GPU DEM codes); default: the loose settle lattice\n"
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
                          "    (SimOptions::pair_chunks; default: chunked on the host; the same forces)\n"
                          "  regions=-1|0|N: pair blocks as one region of rows a thread (auto), colors only, or N regions\n"
                          "    (SimOptions::pair_regions; the same forces within round-off)\n"
+                         "  asfor=0|1: the step's threshold monitors as parallel_reduce or as parallel_for with atomics\n"
+                         "    (SimOptions::reductions_as_for; default: the backend's choice, for on GPUs; the same forces)\n"
                          "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }
@@ -44,7 +46,7 @@ int main(int argc, char** argv) {
   bool dense = false, mixed = false;
   int min_blocks = 0, pair_blocks = -1, block_split = 0;
   bool walls_all = false, profile = false;
-  int compressed_list = -1, pair_chunks = -1, pair_regions = -1;
+  int compressed_list = -1, pair_chunks = -1, pair_regions = -1, as_for = -1;
   for (int a = 3; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "dense") dense = true;
@@ -57,10 +59,11 @@ int main(int argc, char** argv) {
     else if (arg == "profile") profile = true;
     else if (arg == "list=padded" || arg == "list=compressed") compressed_list = arg == "list=compressed";
     else if (arg == "chunks=0" || arg == "chunks=1") pair_chunks = arg.back() - '0';
+    else if (arg == "asfor=0" || arg == "asfor=1") as_for = arg.back() - '0';
     else if (arg.rfind("regions=", 0) == 0 && std::atoi(arg.c_str() + 8) >= -1 && std::atoi(arg.c_str() + 8) <= 64)
       pair_regions = std::atoi(arg.c_str() + 8);
     else {
-      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, chunks=0|1, regions=-1|0|N, profile)\n", argv[a]);
+      std::fprintf(stderr, "bench_settle: unknown argument '%s' (dense, mixed, minblocks=2, minblocks=4, pairblocks=-1|0|1, blocksplit=1..64, walls=all, list=padded|compressed, chunks=0|1, regions=-1|0|N, asfor=0|1, profile)\n", argv[a]);
       return 2;
     }
   }
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
   opt.compressed_list = compressed_list;
   opt.pair_chunks = pair_chunks;
   opt.pair_regions = pair_regions;
+  opt.reductions_as_for = as_for;
   sievelab::SettleParams sp;
   sp.n = n;
   if (dense) {
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
   j["pair_block_split_option"] = block_split;
   j["pair_chunks_option"] = pair_chunks;
   j["pair_regions_option"] = pair_regions;
+  j["reductions_as_for_option"] = as_for;
   j["pair_regions_last"] = sim.pair_block_plan().regions;
   j["pair_block_colors_last"] = sim.pair_block_colors();
   j["start"] = dense ? "dense: touching simple-cubic block" : "loose settle lattice (free fall first)";

@@ -82,6 +82,13 @@ int SceneTags::add(int global_tag) {
   return local;
 }
 
+void SceneTags::truncate(int n) {
+  while (static_cast<int>(global_.size()) > n) {
+    local_.erase(global_.back());
+    global_.pop_back();
+  }
+}
+
 int SceneTags::local(int global_tag) const {
   const auto it = local_.find(global_tag);
   return it == local_.end() ? -1 : it->second;

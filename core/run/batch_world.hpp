@@ -33,6 +33,7 @@ BatchWorld make_batch_world(const std::vector<const SceneSpec*>& scenes);
 class SceneTags {
  public:
   int add(int global_tag);  // the next local tag, now standing for `global_tag`
+  void truncate(int n);     // forgets the local tags from n on (particles queued but never added)
   int local(int global_tag) const;  // -1 for a tag of another scene
   int next_local() const { return static_cast<int>(global_.size()); }
   const std::vector<int>& globals() const { return global_; }  // the world tag of each local tag

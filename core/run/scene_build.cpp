@@ -134,6 +134,7 @@ BuiltScene build_scene(const SceneSpec& scene) {
   o.lock_rotation = scene.lock_rotation;
   o.max_overlap_ratio = scene.max_overlap;
   o.rebuild_join = scene.rebuild_join;
+  o.reductions_as_for = scene.reductions_as_for;
   o.precision = scene.mixed_precision ? Precision::Mixed : Precision::Double;
   for (const auto& c : scene.classes) o.r_max = std::max(o.r_max, 0.5 * c.diameter_max);
   o.dt_rule = class_time_step_rule(scene, s.materials);

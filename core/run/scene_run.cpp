@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <utility>
 #include <sstream>
 
 #include "core/analyses/percolation.hpp"
@@ -176,6 +177,7 @@ struct SceneDriver {
   HostSnapshot view;
   std::string failed;  // why the world took this scene out (RetiredScene); empty while it runs
   bool failed_at_start = false;  // taken out before the start (take_out): no particles, no snapshots
+  bool failed_as_input = false;   // taken out because its particles could not be placed (insertions_due)
 
   SceneDriver(const SceneSpec& s, const RunOptions& o, int k, const BatchWorld& w, long tick, double dt)
       : scene(s), opt(o), paths{o.out_dir}, index(k), built(w.built[k]), material_offset(w.material_offset[k]),
@@ -200,9 +202,31 @@ struct SceneDriver {
 
   // Queues the particles of the insertions and feeds due at `step` (world tags from `next_global` on),
   // and tells the trackers (local tags) as a run of the scene alone would.
+  // In a batch (`batched`), particles that cannot be placed among those already there (an insertion
+  // into a full region, a feed onto a choked deck) do not stop the batch: what this scene queued in this
+  // call is taken back and the reason is left in insertion_failure, for run_world to take the scene out.
   void insertions_due(long step, double t, int& next_global, std::vector<ParticleSpec>& pending, const Box& box,
-                      const MaterialTable& materials) {
+                      const MaterialTable& materials, bool batched) {
     if (!failed.empty()) return;
+    const std::size_t pending_before = pending.size();
+    const int next_global_before = next_global, local_before = tags.next_local();
+    try {
+      queue_due(step, t, next_global, pending, box, materials);
+    } catch (const InputError& e) {
+      if (!batched) throw;
+      pending.resize(pending_before);
+      next_global = next_global_before;
+      tags.truncate(local_before);  // the view is rebuilt from the world at the next sample
+      std::ostringstream why;
+      why << "at t = " << t << " s (step " << step << "): " << e.what();
+      insertion_failure = why.str();
+    }
+  }
+  std::string insertion_failure;  // set by insertions_due in a batch; run_world takes the scene out
+
+ private:
+  void queue_due(long step, double t, int& next_global, std::vector<ParticleSpec>& pending, const Box& box,
+                 const MaterialTable& materials) {
     auto queue = [&](std::vector<ParticleSpec> ps) {
       const int first_local = tags.next_local();
       for (auto& p : ps) {
@@ -232,6 +256,8 @@ struct SceneDriver {
     }
   }
 
+ public:
+
   // Taken out of the batch: error.json says when and why; the rest of the batch runs on.
   void retire(const RetiredScene& r, int nscenes) {
     failed = "taken out of its batch of " + std::to_string(nscenes) + " scenes: " + r.reason +
@@ -239,7 +265,7 @@ struct SceneDriver {
     write_failure(nscenes);
   }
   void write_failure(int nscenes) const {
-    write_error(paths, failed_at_start ? "input" : "simulation", failed, scene, opt, nscenes);
+    write_error(paths, failed_at_start || failed_as_input ? "input" : "simulation", failed, scene, opt, nscenes);
   }
   // Taken out of the batch before the start (its scene cannot be set up: check_insertions); it never has
   // particles in the world.
@@ -381,10 +407,29 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
     std::vector<HostSnapshot> views = split_by_scene(sim.snapshot(), all_tags);
     for (std::size_t k = 0; k < drivers.size(); ++k) drivers[k].view = std::move(views[k]);
   };
+  std::size_t retired_seen = 0;  // of the world's retired scenes, those the drivers were told of
+  auto tell_retired = [&]() {
+    for (; retired_seen < sim.retired_scenes().size(); ++retired_seen) {
+      const RetiredScene& r = sim.retired_scenes()[retired_seen];
+      drivers[r.scene].retire(r, static_cast<int>(drivers.size()));
+    }
+  };
   auto add_due = [&]() {
     std::vector<ParticleSpec> pending;
     int next_global = sim.next_tag();
-    for (SceneDriver& d : drivers) d.insertions_due(sim.steps(), sim.time(), next_global, pending, sim.box(), materials);
+    for (SceneDriver& d : drivers)
+      d.insertions_due(sim.steps(), sim.time(), next_global, pending, sim.box(), materials, !alone);
+    for (SceneDriver& d : drivers) {
+      if (d.insertion_failure.empty()) continue;
+      const std::string why = std::exchange(d.insertion_failure, {});
+      d.failed_as_input = true;
+      try {
+        sim.retire_scene(d.index, why);
+      } catch (const SimulationError&) {  // no other scene runs on: the batch fails as the scene alone would
+        throw InputError("scene " + std::to_string(d.index) + " of the batch: " + why);
+      }
+    }
+    tell_retired();
     if (!pending.empty()) sim.add_particles(pending);  // one rebuild, of the scenes that got particles
   };
   SceneDriver& one = drivers.front();
@@ -414,6 +459,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
         batch.push_back({{"out", absolute_normal_path(d.paths.dir)},
                          {"failed", d.failed},
                          {"failed_at_start", d.failed_at_start},
+                         {"failed_as_input", d.failed_as_input},
                          {"tags", d.tags.globals()}});
     }
     if (!alone) w.put_string("batch", batch.dump());
@@ -458,6 +504,7 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
       if (!alone) {
         d.failed = batch[k]["failed"].get<std::string>();
         d.failed_at_start = batch[k].value("failed_at_start", false);
+        d.failed_as_input = batch[k].value("failed_as_input", false);
       }
       if (!d.failed.empty()) d.write_failure(static_cast<int>(drivers.size()));  // run_batch cleared error.json
       if (d.perc) d.perc->restore(nlohmann::json::parse(r.string(pre + "percolation")));
@@ -497,16 +544,13 @@ std::vector<RunOutcome> run_world(const std::vector<const SceneSpec*>& scenes, c
   Progress progress(total * dt, progress_on, sim.time());
   auto last_checkpoint = Clock::now();
   const long steps_at_start = sim.steps();
-  std::size_t retired_seen = sim.retired_scenes().size();  // of those, the ones the drivers were told of
+  retired_seen = sim.retired_scenes().size();  // a resumed batch's drivers know theirs from the checkpoint
   while (sim.steps() < total) {
     const long n = std::min(tick - sim.steps() % tick, total - sim.steps());
     for (SceneDriver& d : drivers) d.st.particle_steps += static_cast<double>(n) * d.view.size();
     world_particle_steps += static_cast<double>(n) * sim.size();
     sim.step(n);
-    for (; retired_seen < sim.retired_scenes().size(); ++retired_seen) {
-      const RetiredScene& r = sim.retired_scenes()[retired_seen];
-      drivers[r.scene].retire(r, static_cast<int>(drivers.size()));
-    }
+    tell_retired();
     if (sim.steps() % tick != 0 && sim.steps() != total) continue;
     const double t = sim.time();
     refresh_views();

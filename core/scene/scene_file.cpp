@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 void read_scene_table(const Table& root, SceneSpec& s) {
   const Table t = to_table(required(root, "scene"));
   check_keys(t, {"name", "description", "duration", "dt", "force_dt", "skin", "seed", "gravity", "lock_rotation",
-                 "max_overlap", "rebuild_join", "precision"});
+                 "max_overlap", "rebuild_join", "precision", "reductions_as_for"});
   const Field name = required(t, "name");
   s.name = to_string(name);
   if (s.name.empty()) fail(name.at, "must not be empty");
@@ -53,6 +53,7 @@ void read_scene_table(const Table& root, SceneSpec& s) {
   s.lock_rotation = bool_or(t, "lock_rotation", false);
   s.max_overlap = number_or(t, "max_overlap", s.max_overlap, Bound::positive);
   if (const Field p = field(t, "precision"); p.node) s.mixed_precision = one_of(p, {"double", "mixed"}) == "mixed";
+  if (const Field r = field(t, "reductions_as_for"); r.node) s.reductions_as_for = bool_or(t, "reductions_as_for", false) ? 1 : 0;
   if (const Field j = field(t, "rebuild_join"); j.node) {
     s.rebuild_join = number(t, "rebuild_join", Bound::positive);
     if (s.rebuild_join > 1) fail(j.at, "must be in (0, 1] (got " + show(s.rebuild_join) + ")");

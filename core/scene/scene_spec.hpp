@@ -201,6 +201,7 @@ struct SceneSpec {
   std::array<double, 3> gravity{0, 0, -9.81};
   bool lock_rotation = false;
   double rebuild_join = -1;  // SimOptions::rebuild_join; −1: the backend's default
+  int reductions_as_for = -1;  // SimOptions::reductions_as_for; −1 (absent): the backend's choice
   bool mixed_precision = false;  // scene.precision = "mixed": SimOptions::precision = Precision::Mixed
   double max_overlap = 0.2;  // stop the run when an overlap exceeds this fraction of the smaller diameter
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -35,6 +36,12 @@ inline SimOptions test_options() {
   if (l && std::strcmp(l, "padded") == 0) o.compressed_list = 0;
   else if (l && std::strcmp(l, "compressed") == 0) o.compressed_list = 1;
   else if (l) throw std::runtime_error("SIEVELAB_TEST_LIST_LAYOUT must be padded or compressed");
+  // SIEVELAB_TEST_REDUCTIONS_AS_FOR=1: the step's kernels launched as parallel_for with threshold atomics,
+  // as GPUs run them, also on the host (SimOptions::reductions_as_for; the host's chunked and blocked
+  // variants reduce, so they are switched off)
+  const char* r = std::getenv("SIEVELAB_TEST_REDUCTIONS_AS_FOR");
+  if (r && std::strcmp(r, "1") == 0) o.reductions_as_for = 1, o.pair_chunks = 0, o.kick_drift_chunks = 0, o.pair_blocks = 0;
+  else if (r && std::strcmp(r, "0") != 0) throw std::runtime_error("SIEVELAB_TEST_REDUCTIONS_AS_FOR must be 0 or 1");
   return o;
 }
 
@@ -83,6 +90,30 @@ inline double relative_difference(const std::vector<std::array<double, 3>>& a,
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(a[i][c] - b[i][c]));
   return d / largest(a);
+}
+
+// 1500 spheres (eleven work items of 128 rows of the host's chunked kick-drift, and a partial one) falling
+// onto a floor with random velocities and spins.
+inline SystemSpec falling_spheres_on_a_floor() {
+  Props p;
+  const double side = 0.02;
+  SystemSpec s;
+  s.set_box({0, 0, 0}, {side, side, 0.04}, {true, true, false});
+  s.materials.add({"m", p.density, p.E, p.poisson});
+  s.materials.set_default({DampingLaw::Tsuji, 0.3, 0.3, 0.02});
+  s.gravity = {0, 0, -9.81};
+  s.add_wall(plane_wall({0, 0, 0}, {0, 0, 1}, 0));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1), vel(-0.5, 0.5);
+  for (int i = 0; i < 1500; ++i) {
+    ParticleSpec q;
+    q.radius = 0.4e-3;
+    q.x = {side * ((i % 20) + 0.5) / 20, side * (((i / 20) % 20) + 0.5) / 20, 1e-3 + 1e-3 * (i / 400) + 1e-4 * u(rng)};
+    q.v = {vel(rng), vel(rng), vel(rng)};
+    q.w = {vel(rng) * 200, vel(rng) * 200, vel(rng) * 200};
+    s.add_particle(q);
+  }
+  return s;
 }
 
 }  // namespace sievelab::test

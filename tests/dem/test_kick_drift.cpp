@@ -5,8 +5,6 @@
 // one shows as a different rebuild count). A work item of rows left out or run twice would show at once.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "tests/dem/helpers.hpp"
 
 using namespace sievelab;
@@ -16,38 +14,11 @@ namespace {
 
 constexpr bool kHost = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 
-// 1500 spheres (eleven work items of 128 rows and a partial one) falling onto a floor with
-// random velocities and spins.
-SystemSpec falling_spheres() {
-  Props p;
-  const double side = 0.02;
-  SystemSpec s;
-  s.set_box({0, 0, 0}, {side, side, 0.04}, {true, true, false});
-  s.materials.add({"m", p.density, p.E, p.poisson});
-  s.materials.set_default({DampingLaw::Tsuji, 0.3, 0.3, 0.02});
-  s.gravity = {0, 0, -9.81};
-  s.add_wall(plane_wall({0, 0, 0}, {0, 0, 1}, 0));
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0, 1), vel(-0.5, 0.5);
-  for (int i = 0; i < 1500; ++i) {
-    ParticleSpec q;
-    q.radius = 0.4e-3;
-    q.x = {side * ((i % 20) + 0.5) / 20, side * (((i / 20) % 20) + 0.5) / 20, 1e-3 + 1e-3 * (i / 400) + 1e-4 * u(rng)};
-    q.v = {vel(rng), vel(rng), vel(rng)};
-    q.w = {vel(rng) * 200, vel(rng) * 200, vel(rng) * 200};
-    s.add_particle(q);
-  }
-  return s;
-}
-
-}  // namespace
-
-namespace {
 void expect_chunked_equals_rows(bool lock_rotation) {
   // A GPU launches the row kernel for both settings, and its atomic force sums make two identical runs
   // differ in round-off: there is no second kernel to compare (the CUDA run of 2026-12-21 showed it).
   if (!kHost) GTEST_SKIP() << "GPU backends launch the row-at-a-time kick-drift only";
-  const SystemSpec spec = falling_spheres();
+  const SystemSpec spec = falling_spheres_on_a_floor();
   SimOptions o = test_options();
   o.lock_rotation = lock_rotation;
   o.kick_drift_chunks = 0;

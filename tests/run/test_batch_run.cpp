@@ -129,6 +129,51 @@ TEST(BatchRun, ASceneThatCannotBeSetUpIsTakenOutBeforeTheStart) {
   }
 }
 
+// A later insertion that fits an empty region but not the bed already in it (here 400 fines d = 4 mm into the
+// lowest 2 cm of the box, where the 60 bed spheres lie) cannot be foreseen before the start. Alone, the
+// run stops with the reason; in a batch, the scene is taken out when its time comes, with the reason
+// (kind "input"), and the others run on as alone.
+TEST(BatchRun, ALaterInsertionThatCannotBePlacedTakesOnlyItsSceneOut) {
+  const SceneSpec a = test::small_percolation_scene();
+  const SceneSpec full = test::small_percolation_scene(
+      {"scene.seed=5", "classes.fines.count=400", "classes.fines.diameter=0.004", "insert.fines.time=0.2",
+       "insert.fines.region={ shape = \"box\", lo = [0.0, 0.0, 0.0], hi = [0.0585, 0.0585, 0.02] }"});
+  try {
+    run_scene(full, quiet("full-only"));
+    ADD_FAILURE() << "400 fines were placed among the bed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("make the region taller or insert fewer particles"), std::string::npos) << e.what();
+  }
+  const RunOptions alone_opt = quiet("full-alone");
+  const RunOutcome alone = run_scene(a, alone_opt);
+  const std::vector<RunOptions> opts = {quiet("full-a"), quiet("full-f")};
+  const auto out = run_batch({&a, &full}, opts);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FALSE(out[1].completed);
+  EXPECT_NE(out[1].error.find("taken out of its batch of 2 scenes: at t = 0.2"), std::string::npos) << out[1].error;
+  EXPECT_NE(out[1].error.find("make the region taller or insert fewer particles"), std::string::npos) << out[1].error;
+  const std::string err = test::read_text(opts[1].out_dir + "/error.json");
+  EXPECT_NE(err.find("\"input\""), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(opts[1].out_dir + "/summary.json"));
+  ASSERT_TRUE(out[0].completed);
+  EXPECT_EQ(out[0].summary["n_inserted"], alone.summary["n_inserted"]);
+  EXPECT_EQ(out[0].summary["steps"], alone.summary["steps"]);
+  if (test::is_serial()) {  // equality of floating-point results
+    EXPECT_EQ(out[0].summary["kinetic_energy_J"], alone.summary["kinetic_energy_J"]);
+    EXPECT_EQ(test::read_text(opts[0].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
+  }
+  // the only scene left fails: the batch stops with the scene's own error, as the scene alone does
+  const SceneSpec full2 = test::small_percolation_scene(
+      {"scene.seed=6", "classes.fines.count=400", "classes.fines.diameter=0.004", "insert.fines.time=0.2",
+       "insert.fines.region={ shape = \"box\", lo = [0.0, 0.0, 0.0], hi = [0.0585, 0.0585, 0.02] }"});
+  try {
+    run_batch({&full, &full2}, {quiet("full-both-1"), quiet("full-both-2")});
+    ADD_FAILURE() << "a batch whose scenes both cannot place their fines finished";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("of the batch: at t = 0.2"), std::string::npos) << e.what();
+  }
+}
+
 // A batch stopped (as by Ctrl-C) leaves one checkpoint, in its first scene's directory, with every scene in
 // it; resumed, each scene ends as in the uninterrupted batch: bit for bit on Serial, the same events
 // elsewhere. The batch holds a scene that failed before the stop: it stays failed and the others finish.
