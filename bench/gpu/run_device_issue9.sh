@@ -82,7 +82,7 @@ case "${1:?tests|settle|batch}" in
     if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu.txt"; exit 0; fi
     # the kernels by their functor types (Kokkos labels are not visible to ncu without a tools library);
     # skip the first steps' launches (allocation, the first rebuild)
-    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel' \
+    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel|KickDriftAsFor' \
       --launch-skip 30 --launch-count 3 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
       --section LaunchStats build-cuda/bench/bench_settle "${2:-1000000}" 40 dense > "$OUT/ncu.txt" 2>&1
     echo "ncu rc $?" >> "$OUT/rc.txt" ;;
@@ -93,7 +93,7 @@ case "${1:?tests|settle|batch}" in
     if [ -z "$NCU" ]; then echo "no ncu on this machine" > "$OUT/ncu_batch.txt"; exit 0; fi
     M=${2:-64}
     seq 1 "$M" | sed 's/^/scene.seed=/' > "$OUT/cases_ncu_$M.txt"
-    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel' \
+    "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel|KickDriftAsFor' \
       --launch-skip 3000 --launch-count 6 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
       --section LaunchStats build-cuda/cli/sievelab batch scenarios/percolation/vibrated_base.toml \
       --cases "$OUT/cases_ncu_$M.txt" --out "$PWD/ncu-batch-out" --set scene.duration=0.05 --set insert.fines.time=0.04 --set output.snapshots=false \
