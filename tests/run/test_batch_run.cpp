@@ -25,6 +25,20 @@ RunOptions quiet(const std::string& name) {
   return o;
 }
 
+// A batch's scene that finished beside one taken out ran as alone: the same particles and steps, and on
+// Serial the same numbers and observer series.
+void expect_as_alone(const RunOutcome& in_batch, const std::string& batch_dir, const RunOutcome& alone,
+                     const std::string& alone_dir) {
+  ASSERT_TRUE(in_batch.completed);
+  EXPECT_FALSE(std::filesystem::exists(batch_dir + "/error.json"));
+  EXPECT_EQ(in_batch.summary["n_inserted"], alone.summary["n_inserted"]);
+  EXPECT_EQ(in_batch.summary["steps"], alone.summary["steps"]);
+  if (!test::is_serial()) return;  // beyond here: equality of floating-point results
+  for (const char* key : {"vp", "fraction_passed", "n_removed", "kinetic_energy_J"})
+    EXPECT_EQ(in_batch.summary[key], alone.summary[key]) << key;
+  EXPECT_EQ(test::read_text(batch_dir + "/observers.csv"), test::read_text(alone_dir + "/observers.csv"));
+}
+
 }  // namespace
 
 TEST(BatchRun, EachSceneOfABatchWritesWhatItWritesAlone) {
@@ -81,14 +95,7 @@ TEST(BatchRun, AFailedSceneIsReportedAndTheOthersFinish) {
   const std::string err = test::read_text(opts[0].out_dir + "/error.json");
   EXPECT_NE(err.find("taken out of its batch of 2 scenes"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/summary.json"));
-  ASSERT_TRUE(out[1].completed);
-  EXPECT_FALSE(std::filesystem::exists(opts[1].out_dir + "/error.json"));
-  EXPECT_EQ(out[1].summary["n_inserted"], alone.summary["n_inserted"]);
-  EXPECT_EQ(out[1].summary["steps"], alone.summary["steps"]);
-  if (!test::is_serial()) return;  // beyond here: equality of floating-point results
-  for (const char* key : {"vp", "fraction_passed", "n_removed", "kinetic_energy_J"})
-    EXPECT_EQ(out[1].summary[key], alone.summary[key]) << key;
-  EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
+  expect_as_alone(out[1], opts[1].out_dir, alone, alone_opt.out_dir);
 }
 
 // A scene of a batch that cannot be set up (its fines cannot fit their insertion region) is taken out
@@ -112,13 +119,7 @@ TEST(BatchRun, ASceneThatCannotBeSetUpIsTakenOutBeforeTheStart) {
   EXPECT_NE(err.find("\"input\""), std::string::npos) << err;  // a scene's error, not the simulation's
   EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/summary.json"));
   EXPECT_FALSE(std::filesystem::exists(opts[0].out_dir + "/snapshots.xmf"));
-  ASSERT_TRUE(out[1].completed);
-  EXPECT_EQ(out[1].summary["n_inserted"], alone.summary["n_inserted"]);
-  EXPECT_EQ(out[1].summary["steps"], alone.summary["steps"]);
-  if (test::is_serial()) {  // equality of floating-point results
-    EXPECT_EQ(out[1].summary["kinetic_energy_J"], alone.summary["kinetic_energy_J"]);
-    EXPECT_EQ(test::read_text(opts[1].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
-  }
+  expect_as_alone(out[1], opts[1].out_dir, alone, alone_opt.out_dir);
   const SceneSpec crowded2 = test::small_percolation_scene({"scene.seed=4", "classes.fines.count=5000"});
   try {
     run_batch({&crowded, &crowded2}, {quiet("crowded-both-1"), quiet("crowded-both-2")});
@@ -155,13 +156,7 @@ TEST(BatchRun, ALaterInsertionThatCannotBePlacedTakesOnlyItsSceneOut) {
   const std::string err = test::read_text(opts[1].out_dir + "/error.json");
   EXPECT_NE(err.find("\"input\""), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(opts[1].out_dir + "/summary.json"));
-  ASSERT_TRUE(out[0].completed);
-  EXPECT_EQ(out[0].summary["n_inserted"], alone.summary["n_inserted"]);
-  EXPECT_EQ(out[0].summary["steps"], alone.summary["steps"]);
-  if (test::is_serial()) {  // equality of floating-point results
-    EXPECT_EQ(out[0].summary["kinetic_energy_J"], alone.summary["kinetic_energy_J"]);
-    EXPECT_EQ(test::read_text(opts[0].out_dir + "/observers.csv"), test::read_text(alone_opt.out_dir + "/observers.csv"));
-  }
+  expect_as_alone(out[0], opts[0].out_dir, alone, alone_opt.out_dir);
   // the only scene left fails: the batch stops with the scene's own error, as the scene alone does
   const SceneSpec full2 = test::small_percolation_scene(
       {"scene.seed=6", "classes.fines.count=400", "classes.fines.diameter=0.004", "insert.fines.time=0.2",
