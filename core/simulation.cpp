@@ -634,8 +634,13 @@ bool Simulation::use_pair_blocks() {
   return pair_blocks_.blocks > 0;
 }
 
+// The for launch is meant to become the GPU default, but no GPU has run it yet (none could be had on
+// 2026-12-22): set this to true once bench/gpu/run_device_check_asfor.sh has passed the CUDA DEM suite with
+// it and measured it against the reductions.
+constexpr bool kReductionsAsForOnGpus = false;
+
 bool Simulation::reductions_as_for() const {
-  return opt_.reductions_as_for < 0 ? !kHostBackend : opt_.reductions_as_for != 0;
+  return opt_.reductions_as_for < 0 ? !kHostBackend && kReductionsAsForOnGpus : opt_.reductions_as_for != 0;
 }
 
 void Simulation::zero_flags() { zero_step_flags(flags_); }

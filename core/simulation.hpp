@@ -49,7 +49,9 @@ struct SimOptions {
   // The per-step kernels whose result the host reads only against a threshold (pair and wall forces against
   // the overlap limit, the kick-drift against half the skin) run as parallel_for with rare atomics instead
   // of parallel_reduce (kokkos_kernels/reduce_to_device.hpp, MaxAboveAsFor: Kokkos 3.4's CUDA reductions
-  // launch at most 256 blocks). −1: on GPUs; 1: everywhere (tests); 0: never. The same forces and steps.
+  // launch at most 256 blocks). −1: the backend's default (reduce, on GPUs too, until a GPU run has checked
+  // and measured the for launch: kReductionsAsForOnGpus in simulation.cpp); 1: everywhere; 0: never. The
+  // same forces and steps.
   int reductions_as_for = -1;
   // CUDA only: launch the pair kernel with Kokkos::LaunchBounds<256, pair_min_blocks> (0: none; 2 or 4),
   // capping its registers so that more blocks fit on an SM (a tuning knob for bench_settle; ignored elsewhere)

@@ -44,7 +44,7 @@ gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE
                      TEST_PREFIX regions.
                      TEST_FILTER "Energy.*:SettledBed.*:Checkpoint.*:DynamicParticles.*:PairKernels.*:BatchedScenes.*-BatchedScenes.SceneInABatchRunsBitForBitAsAlone"
                      PROPERTIES LABELS "dem;regions" ENVIRONMENT SIEVELAB_TEST_PAIR_BLOCKS=regions)
-# The physics and many-particle tests once more with the step's kernels launched as GPUs launch them
+# The physics and many-particle tests once more with the step's kernels launched as meant for GPUs
 # (SimOptions::reductions_as_for = 1: parallel_for with threshold atomics instead of parallel_reduce), on
 # whichever backend this is.
 gtest_discover_tests(sievelab_dem_tests DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST TEST_LIST dem_as_for

@@ -5,7 +5,7 @@
 #   bench/gpu/run_device_issue9.sh settle   the dense settle scene at N = 10k .. 8M and the copy bandwidth
 #   bench/gpu/run_device_issue9.sh batch "1 8 64" [t1 t2]   batched percolation cases per hour
 #   bench/gpu/run_device_issue9.sh profile "1 8 64" [duration]  time by phase of short batched percolation runs
-#   bench/gpu/run_device_issue9.sh ncu [N]  Nsight Compute's speed-of-light and memory sections of the force
+#   bench/gpu/run_device_issue9.sh ncu [N]  (NCU_SETTLE_ARGS: more bench_settle options) Nsight Compute's speed-of-light and memory sections of the force
 #                                           and kick-drift kernels in the dense settle scene (N spheres, 1M)
 #   bench/gpu/run_device_issue9.sh ncu-batch [M]   the same for a batch of M percolation scenes (64)
 #   bench/gpu/run_device_issue9.sh asfor [M] [t1] [t2]        reductions as parallel_reduce against parallel_for
@@ -84,7 +84,7 @@ case "${1:?tests|settle|batch}" in
     # skip the first steps' launches (allocation, the first rebuild)
     "$NCU" --kernel-name-base demangled --kernel-name 'regex:PairForceKernel|WallForceKernel|KickDriftKernel|KickDriftAsFor' \
       --launch-skip 30 --launch-count 3 --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
-      --section LaunchStats build-cuda/bench/bench_settle "${2:-1000000}" 40 dense > "$OUT/ncu.txt" 2>&1
+      --section LaunchStats build-cuda/bench/bench_settle "${2:-1000000}" 40 dense ${NCU_SETTLE_ARGS:-} > "$OUT/ncu.txt" 2>&1
     echo "ncu rc $?" >> "$OUT/rc.txt" ;;
   ncu-batch)
     # the same sections for the kernels of a batch of M thesis-size percolation scenes (default 64) in the

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
                          "  regions=-1|0|N: pair blocks as one region of rows a thread (auto), colors only, or N regions\n"
                          "    (SimOptions::pair_regions; the same forces within round-off)\n"
                          "  asfor=0|1: the step's threshold monitors as parallel_reduce or as parallel_for with atomics\n"
-                         "    (SimOptions::reductions_as_for; default: the backend's choice, for on GPUs; the same forces)\n"
+                         "    (SimOptions::reductions_as_for; default: the backend's, reduce until measured; the same forces)\n"
                          "  profile: time each phase of the step (fences between phases: a little slower), in \"profile\"\n");
     return 2;
   }

@@ -37,7 +37,7 @@ inline SimOptions test_options() {
   else if (l && std::strcmp(l, "compressed") == 0) o.compressed_list = 1;
   else if (l) throw std::runtime_error("SIEVELAB_TEST_LIST_LAYOUT must be padded or compressed");
   // SIEVELAB_TEST_REDUCTIONS_AS_FOR=1: the step's kernels launched as parallel_for with threshold atomics,
-  // as GPUs run them, also on the host (SimOptions::reductions_as_for; the host's chunked and blocked
+  // as meant for GPUs, also on the host (SimOptions::reductions_as_for; the host's chunked and blocked
   // variants reduce, so they are switched off)
   const char* r = std::getenv("SIEVELAB_TEST_REDUCTIONS_AS_FOR");
   if (r && std::strcmp(r, "1") == 0) o.reductions_as_for = 1, o.pair_chunks = 0, o.kick_drift_chunks = 0, o.pair_blocks = 0;

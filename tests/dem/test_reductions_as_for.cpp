@@ -1,5 +1,5 @@
-// The step's kernels launched as parallel_for with threshold atomics (SimOptions::reductions_as_for, what
-// GPUs run: Kokkos 3.4's CUDA reductions launch at most 256 blocks) against the same kernels launched as
+// The step's kernels launched as parallel_for with threshold atomics (SimOptions::reductions_as_for, meant
+// for GPUs: Kokkos 3.4's CUDA reductions launch at most 256 blocks) against the same kernels launched as
 // parallel_reduce. The kernels and their forces are the same; only how the monitors reach the host differs,
 // and the host asks them only "past the threshold?" (a rebuild, a failure). So on a host backend the two
 // runs must agree bit for bit, rebuild for rebuild, and fail with the same message; on a GPU both launches
