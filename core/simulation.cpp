@@ -36,19 +36,13 @@ void with_tag_2(bool a, bool b, const Run& run) {
 // for the kernel (the step reads it back with its one host synchronisation).
 // On CUDA, min_blocks > 0 launches with Kokkos::LaunchBounds<256, min_blocks> (SimOptions::pair_min_blocks:
 // ncu finds the FP64 pair kernel register-bound at one 256-thread block per SM, docs/precision.md).
+// as_for_above ≥ 0: a parallel_for that puts into `out` only a value above it (max_to_device;
+// SimOptions::reductions_as_for).
 template <class Kernel, template <bool, bool> class Tag>
-// as_for_above ≥ 0: a parallel_for that puts into `out` only a value above it (MaxAboveAsFor;
-// SimOptions::reductions_as_for), `out` zeroed before.
 void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, const DeviceScalar& out,
                   int min_blocks = 0, double as_for_above = -1) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    auto reduce_max_to_device = [&](const char* label, const auto& policy, const Kernel& kernel, const DeviceScalar& result) {
-      if (as_for_above >= 0)
-        Kokkos::parallel_for(label, policy, MaxAboveAsFor<Kernel>{kernel, result.data(), as_for_above});
-      else
-        sievelab::reduce_max_to_device(label, policy, kernel, result);
-    };
     // Host threads: a static schedule. Contributions to partners go into per-thread copies of the force
     // arrays (the duplicated ScatterView), so a row's contributions must land in the same thread's copy in
     // every run for the copies to sum to the same bits: a dynamic schedule hands the rows to whichever
@@ -60,15 +54,15 @@ void reduce_max_2(const char* name, const Kernel& k, int np, bool a, bool b, con
     (void)min_blocks;  // host backends: no launch bounds
 #ifdef KOKKOS_ENABLE_CUDA
     if (min_blocks == 2) {
-      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 2>>(0, np), k, out);
+      max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 2>>(0, np), k, out, as_for_above);
       return;
     }
     if (min_blocks == 4) {
-      reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 4>>(0, np), k, out);
+      max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule, Kokkos::LaunchBounds<256, 4>>(0, np), k, out, as_for_above);
       return;
     }
 #endif
-    reduce_max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule>(0, np), k, out);
+    max_to_device(name, Kokkos::RangePolicy<ExecSpace, T, Schedule>(0, np), k, out, as_for_above);
   };
   with_tag_2<Tag>(a, b, run);
 }
@@ -77,11 +71,7 @@ template <class Kernel>
 void reduce_max_walls(const Kernel& k, int np, bool f, bool r, bool m, const DeviceScalar& out, double as_for_above) {
   auto run = [&](auto tag) {
     using T = decltype(tag);
-    const Kokkos::RangePolicy<ExecSpace, T> policy(0, np);
-    if (as_for_above >= 0)
-      Kokkos::parallel_for("sievelab::wall_forces", policy, MaxAboveAsFor<Kernel>{k, out.data(), as_for_above});
-    else
-      reduce_max_to_device("sievelab::wall_forces", policy, k, out);
+    max_to_device("sievelab::wall_forces", Kokkos::RangePolicy<ExecSpace, T>(0, np), k, out, as_for_above);
   };
   if (m) {
     if (f && r) run(TagWall<true, true, true>{});

@@ -54,4 +54,14 @@ struct MaxAboveAsFor {
   }
 };
 
+// out = the kernel's largest value (reduce_max_to_device), or, with as_for_above ≥ 0, only a value above
+// it (MaxAboveAsFor, `out` zeroed before).
+template <class Policy, class Kernel>
+void max_to_device(const char* name, const Policy& policy, const Kernel& k, const DeviceScalar& out, double as_for_above) {
+  if (as_for_above >= 0)
+    Kokkos::parallel_for(name, policy, MaxAboveAsFor<Kernel>{k, out.data(), as_for_above});
+  else
+    reduce_max_to_device(name, policy, k, out);
+}
+
 }  // namespace sievelab

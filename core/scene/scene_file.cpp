@@ -53,7 +53,7 @@ void read_scene_table(const Table& root, SceneSpec& s) {
   s.lock_rotation = bool_or(t, "lock_rotation", false);
   s.max_overlap = number_or(t, "max_overlap", s.max_overlap, Bound::positive);
   if (const Field p = field(t, "precision"); p.node) s.mixed_precision = one_of(p, {"double", "mixed"}) == "mixed";
-  if (const Field r = field(t, "reductions_as_for"); r.node) s.reductions_as_for = bool_or(t, "reductions_as_for", false) ? 1 : 0;
+  if (const Field r = field(t, "reductions_as_for"); r.node) s.reductions_as_for = to_bool(r) ? 1 : 0;
   if (const Field j = field(t, "rebuild_join"); j.node) {
     s.rebuild_join = number(t, "rebuild_join", Bound::positive);
     if (s.rebuild_join > 1) fail(j.at, "must be in (0, 1] (got " + show(s.rebuild_join) + ")");
